@@ -1,0 +1,39 @@
+#pragma once
+// HEALTH publishing: named counters and gauges, sent at a fixed rate (1-10 Hz).
+// Counters also yield rates over the last publish interval ("<name>_rate_hz").
+#include <lcm/lcm-cpp.hpp>
+
+#include <map>
+#include <string>
+
+#include "ssm/core/time.hpp"
+#include "ssm/health_t.hpp"
+
+namespace ssm::common {
+
+class HealthReporter {
+ public:
+  HealthReporter(lcm::LCM& lcm, std::string process, std::string instance,
+                 double rate_hz = 2.0, std::string channel = "HEALTH");
+
+  void count(const std::string& name, double n = 1.0) { counters_[name] += n; }
+  void set(const std::string& name, double value) { gauges_[name] = value; }
+  double counter(const std::string& name) const;
+  void set_level(int8_t level, std::string text);  // health_t::LEVEL_*
+
+  // Publishes when the interval has passed; returns true when it did.
+  bool maybe_publish(core::TimeUs now_us);
+  void publish(core::TimeUs now_us);
+  ssm::health_t snapshot(core::TimeUs now_us);
+
+ private:
+  lcm::LCM& lcm_;
+  std::string process_, instance_, channel_;
+  core::DurationUs period_us_;
+  core::TimeUs last_publish_us_ = 0;
+  std::map<std::string, double> counters_, gauges_, counters_at_last_;
+  int8_t level_ = ssm::health_t::LEVEL_OK;
+  std::string text_ = "ok";
+};
+
+}  // namespace ssm::common

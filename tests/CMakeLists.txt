@@ -1,0 +1,18 @@
+# Unit tests: one gtest binary per area (linking once is far cheaper than once
+# per file on a 2-core machine). Integration tests: scripts run by ctest inside
+# a private network namespace (tests/integration/netns_run.sh).
+
+# ssm_add_integration_test(<name> <script> [args...]): label "integration".
+function(ssm_add_integration_test name script)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_SOURCE_DIR}/tests/integration/netns_run.sh ${script} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT 300
+    ENVIRONMENT "SSM_BIN=${CMAKE_BINARY_DIR}/bin;SSM_SOURCE=${CMAKE_SOURCE_DIR};SSM_BUILD=${CMAKE_BINARY_DIR}")
+endfunction()
+
+add_subdirectory(core)
+foreach(dir common logger scanner_driver robot_bridge tracker ssm_monitor sim tools integration)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

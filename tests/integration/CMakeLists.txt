@@ -1,0 +1,5 @@
+file(GLOB integration_scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.sh)
+foreach(script ${integration_scripts})
+  get_filename_component(name ${script} NAME_WE)
+  ssm_add_integration_test(integration.${name} ${script})
+endforeach()
