@@ -59,7 +59,7 @@ TEST(CellConfig, CellSectionMayNameACellFile) {
   const YAML::Node root = YAML::Load("cell: ../cells/nist_testbed.yaml\n");
   config::Reader top(root, "", errors);
   const CellConfig cell =
-      read_cell_section(top, SSM_SOURCE_DIR "/config/scenarios/any_scenario.yaml");
+      read_cell_section(top, SSM_SOURCE_DIR "/config/robots/any_file.yaml");
   EXPECT_TRUE(errors.empty()) << errors.to_string();
   EXPECT_EQ(cell.name, "nist_testbed");
   EXPECT_EQ(cell.scanners.size(), 2u);
