@@ -1,0 +1,66 @@
+#pragma once
+// ssm_replay's app: publishes a log's events on LCM paced by their
+// timestamps. Seeking is by time through the reader's index (seconds from
+// the log's first event), never by byte position.
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ssm/common/clock.hpp"
+#include "ssm/common/health.hpp"
+#include "ssm/logger/channel_filter.hpp"
+#include "ssm/logger/log_reader.hpp"
+#include "ssm/logger/log_select.hpp"
+
+namespace ssm::logger {
+
+struct ReplayOptions {
+  double speed = 1.0;      // 2 = twice as fast; 0 = as fast as possible
+  double start_s = 0.0;    // from the log's first event
+  double end_s = std::numeric_limits<double>::infinity();
+  std::string channels, exclude;
+  std::vector<std::string> remap;  // "FROM=TO"
+  bool loop = false;
+  double health_rate_hz = 2.0;
+};
+
+class Replayer {
+ public:
+  // Throws std::invalid_argument for bad options (negative speed, end < start,
+  // bad regex or remap).
+  Replayer(lcm::LCM& lcm, const common::Clock& clock, const LogReader& reader, ReplayOptions options);
+
+  // Publishes every event due by now; returns when the next one is due, or
+  // nothing when the replay has finished. With speed 0 it publishes a batch
+  // per call so the caller still gets to check signals.
+  std::optional<core::TimeUs> step();
+  void publish_health();  // when due
+
+  std::size_t selected() const { return selected_.size(); }
+  uint64_t published() const { return published_; }
+  int loops_done() const { return loops_; }
+
+ private:
+  core::TimeUs due_us(std::size_t k) const;
+
+  lcm::LCM& lcm_;
+  const common::Clock& clock_;
+  const LogReader& reader_;
+  ReplayOptions opts_;
+  ChannelRemap remap_;
+  std::vector<std::size_t> selected_;
+  std::vector<std::string> out_channel_;  // remapped name per reader channel id
+  common::HealthReporter health_;
+  std::size_t next_ = 0;
+  bool started_ = false;
+  int64_t t0_us_ = 0;       // wall time of the first selected event of this pass
+  int64_t base_utime_ = 0;  // its log time
+  uint64_t published_ = 0;
+  int loops_ = 0;
+};
+
+}  // namespace ssm::logger

@@ -1,0 +1,125 @@
+#include "ssm/logger/recorder.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+namespace ssm::logger {
+
+Recorder::Recorder(lcm::LCM& lcm, const common::Clock& clock, RecorderOptions options)
+    : lcm_(lcm),
+      clock_(clock),
+      opts_(std::move(options)),
+      filter_(opts_.channels, opts_.exclude),
+      queue_(opts_.queue_events, opts_.queue_bytes),
+      writer_(std::make_unique<LogWriter>(opts_.output, opts_.split_bytes)),
+      health_(lcm, "ssm_logger", opts_.output.filename().string(), opts_.health_rate_hz) {
+  sub_ = lcm_.subscribe(".*", &Recorder::on_message, this);
+  // LCM's own per-subscription queue (default 30) sits before our handler:
+  // make it as deep as ours so bursts are absorbed, not dropped unseen.
+  sub_->setQueueCapacity(static_cast<int>(std::min<std::size_t>(opts_.queue_events, 1u << 30)));
+  thread_ = std::thread([this] { writer_loop(); });
+  spdlog::info("recording to {}", writer_->current_path().string());
+}
+
+Recorder::~Recorder() { stop(); }
+
+void Recorder::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  if (!filter_.accepts(channel)) {
+    filtered_.fetch_add(1, std::memory_order_relaxed);
+    return;
+  }
+  received_.fetch_add(1, std::memory_order_relaxed);
+  const auto* p = static_cast<const uint8_t*>(rbuf->data);
+  queue_.try_push(QueuedEvent{channel, rbuf->recv_utime, std::vector<uint8_t>(p, p + rbuf->data_size)});
+}
+
+void Recorder::writer_loop() {
+  using Steady = std::chrono::steady_clock;
+  const auto flush_period = std::chrono::milliseconds(std::max(opts_.flush_ms, 1));
+  auto last_flush = Steady::now();
+  auto last_error_log = Steady::time_point{};
+  std::deque<QueuedEvent> batch;
+  bool more = true;
+  while (more) {
+    more = queue_.pop_all(batch, flush_period);
+    for (const QueuedEvent& ev : batch) {
+      try {
+        writer_->write(ev.channel, ev.utime, ev.data.data(), ev.data.size());
+        written_.fetch_add(1, std::memory_order_relaxed);
+        bytes_written_.store(writer_->bytes(), std::memory_order_relaxed);
+        parts_.store(writer_->parts(), std::memory_order_relaxed);
+      } catch (const WriteError& e) {
+        write_errors_.fetch_add(1, std::memory_order_relaxed);
+        if (Steady::now() - last_error_log > std::chrono::seconds(1)) {
+          spdlog::error("{}", e.what());
+          last_error_log = Steady::now();
+        }
+      }
+    }
+    batch.clear();
+    if (!more || Steady::now() - last_flush >= flush_period) {
+      try {
+        writer_->flush();
+      } catch (const WriteError& e) {
+        write_errors_.fetch_add(1, std::memory_order_relaxed);
+        spdlog::error("{}", e.what());
+      }
+      last_flush = Steady::now();
+    }
+  }
+}
+
+void Recorder::stop() {
+  if (stopped_) return;
+  stopped_ = true;
+  if (sub_) lcm_.unsubscribe(sub_);
+  sub_ = nullptr;
+  queue_.close();
+  if (thread_.joinable()) thread_.join();
+  writer_.reset();  // closes the file
+  const RecorderStats s = stats();
+  spdlog::info("stopped: received {} written {} dropped {} write errors {} ({} bytes in {} file(s))", s.received,
+               s.written, s.dropped, s.write_errors, s.bytes_written, s.parts);
+}
+
+RecorderStats Recorder::stats() const {
+  RecorderStats s;
+  s.received = received_.load();
+  s.filtered = filtered_.load();
+  s.written = written_.load();
+  s.dropped = queue_.dropped();
+  s.write_errors = write_errors_.load();
+  s.bytes_written = bytes_written_.load();
+  s.queue_depth = queue_.depth();
+  s.queue_high_water = queue_.high_water();
+  s.parts = parts_.load();
+  return s;
+}
+
+std::filesystem::path Recorder::current_file() const {
+  return part_path(opts_.output, opts_.split_bytes > 0, parts_.load());
+}
+
+void Recorder::poll() {
+  const RecorderStats s = stats();
+  health_.count("received", static_cast<double>(s.received - reported_.received));
+  health_.count("written", static_cast<double>(s.written - reported_.written));
+  health_.count("dropped", static_cast<double>(s.dropped - reported_.dropped));
+  health_.count("filtered", static_cast<double>(s.filtered - reported_.filtered));
+  health_.count("write_errors", static_cast<double>(s.write_errors - reported_.write_errors));
+  health_.set("queue_depth", static_cast<double>(s.queue_depth));
+  health_.set("queue_high_water", static_cast<double>(s.queue_high_water));
+  health_.set("bytes_written", static_cast<double>(s.bytes_written));
+  health_.set("files", s.parts);
+  reported_ = s;
+  if (s.write_errors > 0)
+    health_.set_level(ssm::health_t::LEVEL_ERROR, std::to_string(s.write_errors) + " write errors");
+  else if (s.dropped > 0)
+    health_.set_level(ssm::health_t::LEVEL_WARN, std::to_string(s.dropped) + " messages dropped (queue full)");
+  else
+    health_.set_level(ssm::health_t::LEVEL_OK, "recording to " + current_file().string());
+  health_.maybe_publish(clock_.now_us());
+}
+
+}  // namespace ssm::logger

@@ -1,0 +1,77 @@
+// ssm_logtool: inspect (info), decode (dump), cut and digest LCM event logs.
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+#include <limits>
+
+#include "ssm/common/process.hpp"
+#include "ssm/logger/lcm_types.hpp"
+#include "ssm/logger/log_reader.hpp"
+#include "ssm/logger/log_tools.hpp"
+
+int main(int argc, char** argv) {
+  using namespace ssm;
+  CLI::App app{"Inspects LCM event logs: info, dump (JSON lines), cut, digest."};
+  app.require_subcommand(1);
+  std::string file, channel, exclude, out;
+  std::vector<std::string> lcm_paths;
+  double start_s = 0, end_s = std::numeric_limits<double>::infinity();
+  std::string log_level = "warn";
+  bool salvage = false;
+  app.add_option("--log-level", log_level, "trace|debug|info|warn|error")->capture_default_str();
+  const auto add_file = [&](CLI::App* sub) {
+    sub->add_option("FILE", file, "LCM event log")->required()->check(CLI::ExistingFile);
+    sub->add_flag("--salvage", salvage, "Read a corrupt log up to the first bad event instead of refusing it");
+  };
+  auto* info = app.add_subcommand("info", "Channels, types, counts, rates and duration");
+  add_file(info);
+  info->add_option("--lcm-path", lcm_paths, "Extra .lcm files or directories to recognise (repeatable)");
+  auto* dump = app.add_subcommand("dump", "One JSON object per event and line (see logger/README.md)");
+  add_file(dump);
+  dump->add_option("--channel", channel, "Only channels whose whole name matches this regex");
+  dump->add_option("--exclude", exclude, "Not the channels whose whole name matches this regex");
+  dump->add_option("--start", start_s, "From this time, seconds from the log's first event");
+  dump->add_option("--end", end_s, "Up to this time, seconds from the log's first event");
+  dump->add_option("--lcm-path", lcm_paths, "Extra .lcm files or directories to decode (repeatable)");
+  auto* cut = app.add_subcommand("cut", "Copy a time range into a new log");
+  add_file(cut);
+  cut->add_option("--start", start_s, "From this time, seconds from the log's first event")->required();
+  cut->add_option("--end", end_s, "Up to this time, seconds from the log's first event")->required();
+  cut->add_option("-o,--output", out, "New log file (never overwritten)")->required();
+  cut->add_option("--channels", channel, "Only channels whose whole name matches this regex");
+  cut->add_option("--exclude", exclude, "Not the channels whose whole name matches this regex");
+  auto* digest = app.add_subcommand("digest", "One line per event: channel, payload size, FNV-1a 64 of the payload");
+  add_file(digest);
+  digest->add_option("--channels", channel, "Only channels whose whole name matches this regex");
+  digest->add_option("--exclude", exclude, "Not the channels whose whole name matches this regex");
+  CLI11_PARSE(app, argc, argv);
+  common::setup_logging("ssm_logtool", log_level);
+
+  try {
+    std::ios::sync_with_stdio(false);
+    const logger::LogReader reader(file, logger::LogReader::Options{salvage});
+    if (!reader.corruption().empty()) spdlog::error("{}", reader.corruption());
+    if (reader.truncated_tail_bytes())
+      spdlog::warn("{}: last {} bytes are a cut-off event (ignored)", file, reader.truncated_tail_bytes());
+    const logger::ChannelFilter filter(channel, exclude);
+    if (*info) {
+      logger::print_info(std::cout, logger::log_info(reader, logger::load_types({lcm_paths.begin(), lcm_paths.end()})));
+    } else if (*dump) {
+      const auto st = logger::dump_log(std::cout, reader, logger::load_types({lcm_paths.begin(), lcm_paths.end()}), filter, start_s, end_s);
+      std::cout.flush();
+      if (st.errors) spdlog::error("{}: {} events did not decode as their type says", file, st.errors);
+      if (st.unknown) spdlog::info("{}: {} events of unknown type (dumped as size and fingerprint)", file, st.unknown);
+      return st.errors ? 1 : 0;
+    } else if (*cut) {
+      const auto n = logger::cut_log(reader, start_s, end_s, out, filter);
+      spdlog::info("wrote {} events to {}", n, out);
+      std::cerr << "wrote " << n << " events to " << out << "\n";
+    } else if (*digest) {
+      logger::digest_log(std::cout, reader, filter);
+    }
+    return reader.corruption().empty() ? 0 : 1;
+  } catch (const std::exception& e) {
+    spdlog::critical("{}", e.what());
+    return 2;
+  }
+}
