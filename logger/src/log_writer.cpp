@@ -48,7 +48,15 @@ void LogWriter::open_part(int part) {
 
 void LogWriter::write(const std::string& channel, int64_t utime, const void* data, std::size_t size) {
   const uint64_t event_bytes = kEventHeaderBytes + channel.size() + size;
-  if (split_bytes_ > 0 && part_bytes_ > 0 && part_bytes_ + event_bytes > split_bytes_) open_part(part_ + 1);
+  if (split_bytes_ > 0 && part_bytes_ > 0 && part_bytes_ + event_bytes > split_bytes_) {
+    try {
+      open_part(part_ + 1);
+    } catch (const WriteError& e) {
+      // Keep recording into the current part rather than lose every event.
+      split_bytes_ = 0;
+      rotation_error_ = e.what();
+    }
+  }
   lcm::LogEvent ev;
   ev.eventnum = 0;  // LCM numbers events itself
   ev.timestamp = utime;

@@ -38,6 +38,9 @@ class LogWriter {
   int parts() const { return part_; }
   uint64_t events() const { return events_; }
   uint64_t bytes() const { return total_bytes_; }  // over all parts
+  // Set when a next part could not be created: splitting stopped and the
+  // current part keeps growing.
+  const std::string& rotation_error() const { return rotation_error_; }
 
  private:
   void open_part(int part);
@@ -47,6 +50,7 @@ class LogWriter {
   int part_ = 0;
   uint64_t part_bytes_ = 0, total_bytes_ = 0, events_ = 0;
   std::unique_ptr<lcm::LogFile> file_;
+  std::string rotation_error_;
 };
 
 }  // namespace ssm::logger

@@ -1,0 +1,12 @@
+# Logger unit tests (one gtest binary) and the stress publisher test tool.
+find_package(jsoncpp REQUIRED)
+file(GLOB logger_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(logger_tests ${logger_test_sources})
+target_link_libraries(logger_tests PRIVATE ssm_logger_apps ssm_lcmtypes ssm_warnings GTest::gtest_main
+  JsonCpp::JsonCpp)
+include(GoogleTest)
+gtest_discover_tests(logger_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Used by tests/integration/test_logger_*.sh and launch_scripts/demo_logger.sh.
+add_executable(lcm_stress_publisher lcm_stress_publisher.cpp)
+target_link_libraries(lcm_stress_publisher PRIVATE ssm_lcmtypes CLI11::CLI11 ssm_warnings)

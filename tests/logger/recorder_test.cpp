@@ -1,0 +1,107 @@
+#include "ssm/logger/recorder.hpp"
+
+#include <gtest/gtest.h>
+
+#include "ssm/logger/log_reader.hpp"
+#include "test_messages.hpp"
+#include "test_util.hpp"
+
+namespace ssm::logger {
+namespace {
+
+struct HealthSink {
+  std::vector<ssm::health_t> got;
+  void on(const lcm::ReceiveBuffer*, const std::string&, const ssm::health_t* h) { got.push_back(*h); }
+};
+
+double metric(const ssm::health_t& h, const std::string& name) {
+  for (int i = 0; i < h.nmetrics; ++i)
+    if (h.metric_names[i] == name) return h.metric_values[i];
+  ADD_FAILURE() << "no metric " << name;
+  return -1;
+}
+
+TEST(Recorder, RecordsSelectedChannelsInOrderWithPayloadsIntact) {
+  testing::TempDir dir;
+  lcm::LCM lcm("memq://");
+  common::ManualClock clock;
+  HealthSink health;
+  lcm.subscribe("HEALTH", &HealthSink::on, &health);
+  RecorderOptions opts;
+  opts.output = dir / "rec.lcm";
+  opts.channels = "SCAN_.*|TRACKS";
+  opts.exclude = "SCAN_B";
+  Recorder rec(lcm, clock, opts);
+  std::vector<std::vector<uint8_t>> sent;
+  for (int i = 0; i < 50; ++i) {
+    const auto scan = ssm::testing::make_scan(i, i, "A");
+    lcm.publish("SCAN_A", &scan);
+    sent.push_back(testing::encode(scan));
+    lcm.publish("SCAN_B", &scan);  // excluded
+    const auto tracks = ssm::testing::make_track_list(i, i);
+    lcm.publish("TRACKS", &tracks);
+    sent.push_back(testing::encode(tracks));
+    lcm.publish("OTHER", &tracks);  // not included
+    while (lcm.handleTimeout(0) > 0) {}
+  }
+  rec.poll();  // first HEALTH
+  while (lcm.handleTimeout(0) > 0) {}
+  rec.stop();
+  const RecorderStats s = rec.stats();
+  EXPECT_EQ(s.received, 100u);
+  EXPECT_EQ(s.filtered, 100u + 1u);  // SCAN_B, OTHER, and our own HEALTH
+  EXPECT_EQ(s.written, 100u);
+  EXPECT_EQ(s.dropped, 0u);
+  ASSERT_EQ(health.got.size(), 1u);
+  EXPECT_EQ(health.got[0].process, "ssm_logger");
+  EXPECT_EQ(metric(health.got[0], "received"), 100.0);
+  EXPECT_EQ(metric(health.got[0], "dropped"), 0.0);
+  EXPECT_GE(metric(health.got[0], "queue_depth"), 0.0);
+
+  const LogReader r(dir / "rec.lcm");
+  ASSERT_EQ(r.size(), 100u);
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const EventView e = r.event(i);
+    EXPECT_EQ(e.channel, i % 2 ? "TRACKS" : "SCAN_A");
+    ASSERT_EQ(e.size, sent[i].size());
+    EXPECT_TRUE(std::equal(e.data, e.data + e.size, sent[i].begin())) << i;
+  }
+}
+
+TEST(Recorder, RefusesAnExistingFile) {
+  testing::TempDir dir;
+  testing::write_bytes(dir / "old.lcm", {'o', 'l', 'd'});
+  lcm::LCM lcm("memq://");
+  common::ManualClock clock;
+  RecorderOptions opts;
+  opts.output = dir / "old.lcm";
+  EXPECT_THROW(Recorder(lcm, clock, opts), WriteError);
+  EXPECT_EQ(testing::read_bytes(dir / "old.lcm").size(), 3u);
+}
+
+TEST(Recorder, SplitsIntoParts) {
+  testing::TempDir dir;
+  lcm::LCM lcm("memq://");
+  common::ManualClock clock;
+  RecorderOptions opts;
+  opts.output = dir / "split.lcm";
+  opts.split_bytes = 30'000;  // about 3 scans (8.7 kB each) per part
+  opts.exclude = "HEALTH";
+  {
+    Recorder rec(lcm, clock, opts);
+    for (int i = 0; i < 10; ++i) {
+      const auto scan = ssm::testing::make_scan(i, i, "A");
+      lcm.publish("SCAN_A", &scan);
+      while (lcm.handleTimeout(0) > 0) {}
+    }
+    rec.stop();
+    EXPECT_EQ(rec.stats().parts, 4);
+  }
+  std::size_t total = 0;
+  for (int part = 1; part <= 4; ++part) total += LogReader(part_path(opts.output, true, part)).size();
+  EXPECT_EQ(total, 10u);
+  EXPECT_EQ(LogReader(dir / "split.lcm.0001").size(), 3u);
+}
+
+}  // namespace
+}  // namespace ssm::logger
