@@ -1,0 +1,36 @@
+#pragma once
+// One scan of one 2-D laser scanner as the core sees it (the LCM type is
+// converted at the process boundary), and its validation against the
+// scanner geometry of the cell configuration.
+#include <string>
+#include <vector>
+
+#include "ssm/core/cell_config.hpp"
+#include "ssm/core/time.hpp"
+
+namespace ssm::core {
+
+struct Scan {
+  std::string scanner_id;
+  TimeUs stamp_us = 0;            // measurement time
+  double angle_min_rad = 0.0;     // bearing of beam 0 in the scanner frame
+  double angle_increment_rad = 0.0;
+  std::vector<float> ranges_m;    // 0 = no echo
+};
+
+// Why a scan was rejected; empty when it is usable. Checks: beam count and
+// angles against `scanner`, every range finite, >= 0 and not absurd
+// (> absurd_factor * range_max_m). Ranges in (0, range_min) or in
+// (range_max, absurd] are usable and later read as "no echo".
+struct ScanCheck {
+  bool ok = true;
+  std::string reason;   // e.g. "3 NaN/inf ranges (first at beam 17)"
+};
+ScanCheck check_scan(const Scan& scan, const ScannerConfig& scanner, double absurd_factor = 1.5);
+
+// A usable echo: range_min <= r <= range_max.
+inline bool is_echo(float r, const ScannerConfig& s) {
+  return r >= s.range_min_m && r <= s.range_max_m;
+}
+
+}  // namespace ssm::core
