@@ -35,7 +35,9 @@ int FrameAssembler::index_of(const std::string& id) const {
 }
 
 bool FrameAssembler::silent(int i, TimeUs now_us) const {
-  return !seen_[i] || us_to_s(now_us - last_arrival_[i]) > params_.silent_timeout_s;
+  // A scanner never heard from is silent once the timeout has passed since the first scan.
+  const TimeUs since = seen_[i] ? last_arrival_[i] : first_arrival_;
+  return started_ && us_to_s(now_us - since) > params_.silent_timeout_s;
 }
 
 double FrameAssembler::age_s(int i, TimeUs now_us) const {
@@ -61,6 +63,8 @@ AddResult FrameAssembler::add(Scan scan, TimeUs arrival_us, std::vector<Frame>& 
   if (i < 0) return AddResult::unknown_scanner;
   if (seen_[i] && scan.stamp_us == last_stamp_[i]) return AddResult::duplicate;
   if (seen_[i] && scan.stamp_us < last_stamp_[i]) return AddResult::out_of_order;
+  if (!started_) first_arrival_ = arrival_us;
+  started_ = true;
   seen_[i] = true;
   last_stamp_[i] = scan.stamp_us;
   last_arrival_[i] = arrival_us;

@@ -1,6 +1,7 @@
 #include "ssm/core/kalman_cv.hpp"
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 namespace ssm::core {
 

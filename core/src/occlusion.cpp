@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace ssm::core {
 
@@ -218,12 +219,33 @@ std::vector<Face> find_faces(const Graph& g) {
   return faces;
 }
 
+// Range at the bearing of p: along the chord between the two beams around it,
+// the same straight edge the scanner's graph has, so faces and test agree.
+double range_towards(const ScannerView& v, Point2 p) {
+  const ScanProjector& proj = *v.projector;
+  const ScannerConfig& sc = proj.scanner();
+  const Point2 local = inverse_transform(sc.pose, p);
+  double rel = std::atan2(local.y_m, local.x_m) - sc.angle_min_rad();
+  const double two_pi = 2.0 * std::numbers::pi;
+  rel = std::fmod(rel, two_pi);
+  if (rel < 0) rel += two_pi;
+  const int n = std::min<int>(proj.beam_count(), static_cast<int>(v.ranges_m->size()));
+  if (n == 0 || rel > sc.fov_rad + 1e-9) return -1.0;   // outside the FOV
+  const int i = std::min(static_cast<int>(rel / sc.resolution_rad), n - 1);
+  const double ri = range_or_max((*v.ranges_m)[i], sc);
+  if (i + 1 >= n) return ri;
+  const double rj = range_or_max((*v.ranges_m)[i + 1], sc);
+  const Point2 o = proj.origin(), a = proj.point(i, ri), b = proj.point(i + 1, rj);
+  const Point2 d = (1.0 / std::max(norm(p - o), 1e-12)) * (p - o);
+  const double den = cross(d, b - a);
+  if (std::abs(den) < 1e-12) return std::min(ri, rj);
+  return cross(a - o, b - a) / den;
+}
+
 bool is_occluded(Point2 p, const std::vector<ScannerView>& views) {
   for (const auto& v : views) {
-    const int beam = v.projector->beam_towards(p);
-    if (beam < 0 || beam >= static_cast<int>(v.ranges_m->size())) continue;
-    const double r = range_or_max((*v.ranges_m)[beam], v.projector->scanner());
-    if (distance(p, v.projector->origin()) < r) return false;
+    const double r = range_towards(v, p);
+    if (r > 0.0 && distance(p, v.projector->origin()) < r) return false;
   }
   return true;
 }

@@ -51,6 +51,8 @@ class FrameAssembler {
   std::vector<TimeUs> last_stamp_, last_arrival_;
   std::vector<bool> seen_;
   TimeUs first_pending_arrival_ = 0;
+  TimeUs first_arrival_ = 0;
+  bool started_ = false;
 };
 
 }  // namespace ssm::core

@@ -17,7 +17,8 @@
 //     clockwise faces (the outer face of each component) are dropped.
 //  5. A face is occluded when an interior point (mean of three consecutive
 //     vertices at a convex corner) is farther from every scanner than that
-//     scanner's range at that bearing (outside the FOV counts as unseen); only
+//     scanner's range at that bearing (between two beams: along the chord of
+//     their echoes, the same edge the graph has; outside the FOV: unseen); only
 //     faces inside the protected area are kept.
 #include <vector>
 
@@ -60,6 +61,8 @@ Graph polygon_graph(const Polygon& poly);
 std::vector<Face> find_faces(const Graph& g);
 // Step 5 for one point.
 bool is_occluded(Point2 p, const std::vector<ScannerView>& views);
+// A scanner's range towards p (chord between neighbouring beams); < 0 outside its FOV.
+double range_towards(const ScannerView& view, Point2 p);
 
 // The whole pipeline: occluded faces inside the protected area. When `unless_occluded_in`
 // is given, faces whose interior is also occluded in those views are left out (dynamic
