@@ -6,3 +6,8 @@ target_link_libraries(ssm_core
   PUBLIC Eigen3::Eigen yaml-cpp
   PRIVATE ssm_warnings PkgConfig::SODIUM)
 set_target_properties(ssm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# PCL-based parts (tracker `pcl` implementation, ICP) in their own library.
+if(NOT SSM_CORE_TESTS_ONLY)
+  add_subdirectory(pcl)
+endif()
