@@ -1,0 +1,54 @@
+# nist_dynamic_1.0: a NIST testbed trial (SPEC section 10) with the monitor in dynamic SSM
+# mode: the TCP shuttles between (-1, 0) and (1, 0) at 1.0 m/s while a mannequin
+# is pushed from 4 m toward the robot's path (to 0.7 m) and back, four times
+# (4 s each way at 0.825 m/s, 2 s pauses). The cell is the reference cell,
+# config/cells/nist_testbed.yaml, embedded so that the trial uses exactly it.
+name: nist_dynamic_1.0
+duration_s: 52
+seed: 12
+trial: {mode: dynamic}
+cell:
+  name: nist_testbed
+  objects:
+    - {type: circle, x: -2.5, y: 0.0, r: 0.15}   # column
+    - {type: circle, x: 2.5, y: 0.0, r: 0.15}    # column
+    - {type: circle, x: 0.8, y: 1.5, r: 0.05}    # conveyor legs
+    - {type: circle, x: 1.6, y: 1.5, r: 0.05}
+    - {type: circle, x: 0.8, y: 2.1, r: 0.05}
+    - {type: circle, x: 1.6, y: 2.1, r: 0.05}
+  scanners:
+    - {id: left, x: -2.3, y: 0.0, yaw_deg: 0, fov_deg: 270, resolution_deg: 0.25,
+       rate_hz: 25, range_max_m: 20.0, noise_m: 0.01, port: 2111, latency_s: 0.2,
+       dropout_prob: 0.002}
+    - {id: right, x: 2.3, y: 0.0, yaw_deg: 180, fov_deg: 270, resolution_deg: 0.25,
+       rate_hz: 25, range_max_m: 20.0, noise_m: 0.01, port: 2112, latency_s: 0.2,
+       dropout_prob: 0.002}
+  protected_area: [[-4.5, -4.5], [4.5, -4.5], [4.5, 4.5], [-4.5, 4.5]]
+robot:
+  model: ../robots/rail7.yaml
+  program: {type: shuttle, from: [-1.0, 0.0], to: [1.0, 0.0], speed_m_s: 1.0}
+  reaction_s: 0.113
+  decel_m_s2: 5.0
+  port: 30002
+humans:
+  - id: 1
+    kind: mannequin
+    leg_radius_m: 0.06
+    leg_spacing_m: 0.3
+    path:
+      - {t: 2.0, x: 0.0, y: 4.0}
+      - {t: 6.0, x: 0.0, y: 0.7}
+      - {t: 8.0, x: 0.0, y: 0.7}
+      - {t: 12.0, x: 0.0, y: 4.0}
+      - {t: 14.0, x: 0.0, y: 4.0}
+      - {t: 18.0, x: 0.0, y: 0.7}
+      - {t: 20.0, x: 0.0, y: 0.7}
+      - {t: 24.0, x: 0.0, y: 4.0}
+      - {t: 26.0, x: 0.0, y: 4.0}
+      - {t: 30.0, x: 0.0, y: 0.7}
+      - {t: 32.0, x: 0.0, y: 0.7}
+      - {t: 36.0, x: 0.0, y: 4.0}
+      - {t: 38.0, x: 0.0, y: 4.0}
+      - {t: 42.0, x: 0.0, y: 0.7}
+      - {t: 44.0, x: 0.0, y: 0.7}
+      - {t: 48.0, x: 0.0, y: 4.0}
