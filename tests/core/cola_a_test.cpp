@@ -156,7 +156,7 @@ TEST(ColaA, RejectsTruncatedTelegrams) {
   // Cut after the header, inside DIST1 values, inside RSSI1 and before the trailing flags.
   expect_error(full.substr(0, full.find(" 0 2 DIST1")), "truncated");
   expect_error(full.substr(0, full.find(" 7D0 0 1F4")), "DIST1 value count");
-  expect_error(full.substr(0, full.find("RSSI1") + 15), "truncated");
+  expect_error(full.substr(0, full.find("RSSI1") + 15), "16-bit channel count");
   expect_error(full.substr(0, full.size() - 10), "truncated");
 }
 
