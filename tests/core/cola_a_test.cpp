@@ -155,8 +155,10 @@ TEST(ColaA, RejectsTruncatedTelegrams) {
   const std::string full = kDistRssi;
   // Cut after the header, inside DIST1 values, inside RSSI1 and before the trailing flags.
   expect_error(full.substr(0, full.find(" 0 2 DIST1")), "truncated");
-  expect_error(full.substr(0, full.find(" 7D0 0 1F4")), "DIST1 value count");
-  expect_error(full.substr(0, full.find("RSSI1") + 15), "16-bit channel count");
+  expect_error(full.substr(0, full.find(" 7D0 0 1F4")), "16-bit channel count");
+  const std::string one = kNegative;
+  expect_error(one.substr(0, one.find(" 4E20")), "DIST1 value count: 2 announced but only 1 tokens left");
+  expect_error(full.substr(0, full.find("RSSI1") + 15), "truncated: missing RSSI1 offset");
   expect_error(full.substr(0, full.size() - 10), "truncated");
 }
 
