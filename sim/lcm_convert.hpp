@@ -1,0 +1,20 @@
+#pragma once
+// The one place the simulator turns its world into LCM messages.
+#include <vector>
+
+#include "robot_server.hpp"
+#include "ssm/core/human_motion.hpp"
+#include "ssm/core/time.hpp"
+#include "ssm/ground_truth_t.hpp"
+
+namespace ssm::sim {
+
+struct TruthHuman {
+  int id;
+  core::HumanState state;
+};
+
+ssm::ground_truth_t to_ground_truth(core::TimeUs utime, const TcpState& tcp, const std::vector<TruthHuman>& humans,
+                                    double contact_threshold_m);
+
+}  // namespace ssm::sim

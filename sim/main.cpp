@@ -1,0 +1,49 @@
+// ssm_sim: plays a scenario in real time (SPEC section 10). See sim/README.md.
+#include <lcm/lcm-cpp.hpp>
+#include <spdlog/spdlog.h>
+
+#include "sim_app.hpp"
+#include "ssm/common/process.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ssm_sim: simulated SSM cell (SICK CoLa-A scanners, robot controller, GROUND_TRUTH)"};
+  ssm::common::CommonOptions common;
+  ssm::sim::SimOptions opts;
+  std::string scenario_file;
+  app.add_option("--scenario", scenario_file, "scenario YAML file (config/scenarios/...)")->required();
+  app.add_flag("--empty", opts.empty, "play the cell without humans (to record a background)");
+  app.add_option("--bind", opts.bind_address, "address the device servers listen on (0.0.0.0 for multi-host)")
+      ->capture_default_str();
+  app.add_option("--truth-channel", opts.truth_channel, "ground-truth channel")->capture_default_str();
+  app.add_option("--scanner-drift-ppm", opts.scanner_drift_ppm,
+                 "scanner device clocks run this much fast (+) or slow (-), ppm")
+      ->capture_default_str();
+  ssm::common::add_common_options(app, common);
+  CLI11_PARSE(app, argc, argv);
+  ssm::common::setup_logging("ssm_sim", common.log_level);
+  ssm::common::install_signal_handlers();
+
+  ssm::core::Scenario scenario;
+  try {
+    scenario = ssm::core::load_scenario(scenario_file);
+  } catch (const ssm::config::ConfigError& e) {
+    spdlog::error("invalid scenario:\n{}", e.what());
+    return 2;
+  }
+  lcm::LCM lcm(ssm::common::resolve_lcm_url(common.lcm_url));
+  if (!lcm.good()) {
+    spdlog::error("cannot open LCM");
+    return 1;
+  }
+  ssm::common::SystemClock clock;
+  try {
+    ssm::sim::SimApp sim(lcm, clock, std::move(scenario), opts);
+    while (!ssm::common::shutdown_requested() && sim.run_once()) {
+    }
+    spdlog::info("ssm_sim: done after {:.1f} s", sim.elapsed_s());
+  } catch (const std::exception& e) {
+    spdlog::error("ssm_sim: {}", e.what());
+    return 1;
+  }
+  return 0;
+}

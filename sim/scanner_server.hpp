@@ -1,0 +1,76 @@
+#pragma once
+// One simulated SICK scanner: measures scans on its schedule (ray-cast through
+// core::raycast, with noise and dropouts), holds each telegram back latency_s,
+// then streams it in CoLa-A to every client that sent `sEN LMDscandata 1`.
+#include <poll.h>
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "ssm/core/cell_config.hpp"
+#include "ssm/core/cola_a.hpp"
+#include "ssm/core/scan_raycast.hpp"
+#include "tcp_endpoint.hpp"
+
+namespace ssm::sim {
+
+struct ScannerStats {
+  std::uint64_t scans_measured = 0;
+  std::uint64_t telegrams_sent = 0;
+  std::uint64_t clients_accepted = 0;
+  std::uint64_t clients_dropped = 0;
+  std::uint64_t bad_requests = 0;
+};
+
+class ScannerServer {
+ public:
+  // first_scan_s staggers scanners; drift_ppm makes the device clock run fast (+) or slow.
+  ScannerServer(const core::ScannerConfig& cfg, const std::string& bind_address, std::uint64_t seed,
+                double first_scan_s, double drift_ppm);
+  ~ScannerServer();
+
+  // Measures every scan due by t_s (scene_at(t) gives the world at time t) and
+  // sends every telegram whose latency has passed.
+  void update(double t_s, const std::function<core::Scene(double)>& scene_at);
+  // Accepts connections and reads requests; call when poll() wakes up.
+  void service();
+  void add_poll_fds(std::vector<pollfd>& fds) const;
+  double next_event_s() const;
+
+  const core::ScannerConfig& config() const { return cfg_; }
+  const ScannerStats& stats() const { return stats_; }
+  std::size_t client_count() const { return clients_.size(); }
+  // The telegram for the scan measured at t_s (exposed for benchmarks and tests).
+  std::string make_telegram(double t_s, const core::Scene& scene);
+
+ private:
+  struct Client {
+    std::unique_ptr<Peer> peer;
+    core::cola::Framer framer;
+    bool streaming = false;
+  };
+  struct Pending {
+    double send_s;
+    std::string bytes;
+  };
+
+  std::uint32_t device_us(double t_s) const;
+
+  core::ScannerConfig cfg_;
+  int listen_fd_ = -1;
+  std::mt19937_64 rng_;
+  double period_s_;
+  double next_scan_s_;
+  double drift_;
+  std::uint32_t counter_ = 0;
+  std::deque<Pending> pending_;
+  std::vector<Client> clients_;
+  ScannerStats stats_;
+};
+
+}  // namespace ssm::sim

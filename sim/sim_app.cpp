@@ -1,0 +1,108 @@
+#include "sim_app.hpp"
+
+#include <poll.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "lcm_convert.hpp"
+
+namespace ssm::sim {
+
+SimApp::SimApp(lcm::LCM& lcm, const common::Clock& clock, core::Scenario scenario, SimOptions options)
+    : lcm_(lcm),
+      clock_(clock),
+      scenario_(std::move(scenario)),
+      options_(std::move(options)),
+      start_us_(clock.now_us()),
+      health_(lcm, "ssm_sim", scenario_.name, 2.0) {
+  if (options_.empty) scenario_.humans.clear();
+  for (std::size_t i = 0; i < scenario_.cell.scanners.size(); ++i) {
+    const auto& sc = scenario_.cell.scanners[i];
+    // Each scanner its own noise stream from the seed; first scans staggered across a period.
+    const double phase = static_cast<double>(i) / (sc.rate_hz * static_cast<double>(scenario_.cell.scanners.size()));
+    scanners_.push_back(std::make_unique<ScannerServer>(sc, options_.bind_address, scenario_.seed * 1000003u + i,
+                                                        phase, options_.scanner_drift_ppm));
+  }
+  robot_ = std::make_unique<RobotServer>(scenario_.robot, options_.bind_address, 0.0);
+  spdlog::info("scenario '{}': {} s, {} humans, {} scanners", scenario_.name, scenario_.duration_s,
+               scenario_.humans.size(), scanners_.size());
+}
+
+double SimApp::elapsed_s() const { return core::us_to_s(clock_.now_us() - start_us_); }
+
+core::Scene SimApp::scene_at(double t_s) const {
+  core::Scene scene;
+  scene.circles = scenario_.cell.circles;
+  scene.segments = scenario_.cell.segments;
+  for (const auto& h : scenario_.humans) {
+    const auto s = core::human_state_at(h, t_s);
+    scene.circles.push_back(s.legs[0]);
+    scene.circles.push_back(s.legs[1]);
+  }
+  return scene;
+}
+
+std::vector<TruthHuman> SimApp::humans_at(double t_s) const {
+  std::vector<TruthHuman> out;
+  for (const auto& h : scenario_.humans) out.push_back({h.id, core::human_state_at(h, t_s)});
+  return out;
+}
+
+void SimApp::publish_truth(double t_s) {
+  const auto msg = to_ground_truth(start_us_ + core::s_to_us(t_s), robot_->tcp(), humans_at(t_s),
+                                   scenario_.robot.contact_threshold_m);
+  lcm_.publish(options_.truth_channel, &msg);
+  ++truth_published_;
+  if (msg.contact) health_.count("contact_samples");
+}
+
+void SimApp::publish_health(core::TimeUs now_us) {
+  std::uint64_t sent = 0, clients = 0, dropped = 0;
+  for (const auto& s : scanners_) {
+    sent += s->stats().telegrams_sent;
+    clients += s->client_count();
+    dropped += s->stats().clients_dropped;
+  }
+  health_.set("elapsed_s", elapsed_s());
+  health_.set("telegrams_sent", static_cast<double>(sent));
+  health_.set("scanner_clients", static_cast<double>(clients));
+  health_.set("scanner_clients_dropped", static_cast<double>(dropped));
+  health_.set("robot_connected", robot_->connected() ? 1.0 : 0.0);
+  health_.set("robot_line_errors", static_cast<double>(robot_->stats().line_errors));
+  health_.set("robot_watchdog_stops", static_cast<double>(robot_->stats().watchdog_stops));
+  health_.set("truth_published", static_cast<double>(truth_published_));
+  health_.maybe_publish(now_us);
+}
+
+bool SimApp::run_once() {
+  double t = elapsed_s();
+  if (t >= scenario_.duration_s) return false;
+  double next = std::min(next_truth_s_, robot_->next_event_s());
+  for (const auto& s : scanners_) next = std::min(next, s->next_event_s());
+  std::vector<pollfd> fds;
+  for (const auto& s : scanners_) s->add_poll_fds(fds);
+  robot_->add_poll_fds(fds);
+  const double wait_s = std::clamp(next - t, 0.0, 0.05);
+  // Round up to whole milliseconds so that we wake at or after the event, not just before.
+  const int wait_ms = static_cast<int>(std::ceil(wait_s * 1000.0));
+  ::poll(fds.data(), fds.size(), wait_ms);
+
+  t = elapsed_s();
+  for (auto& s : scanners_) s->service();
+  robot_->service(t);
+  robot_->update(t);
+  const auto scene = [this](double ts) { return scene_at(ts); };
+  for (auto& s : scanners_) s->update(t, scene);
+  if (t >= next_truth_s_) {
+    publish_truth(t);
+    const double period = 1.0 / options_.truth_rate_hz;
+    next_truth_s_ += period;
+    if (next_truth_s_ < t) next_truth_s_ = t + period;
+  }
+  publish_health(clock_.now_us());
+  return true;
+}
+
+}  // namespace ssm::sim
