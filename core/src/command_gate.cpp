@@ -79,6 +79,7 @@ GateResult CommandGate::on_command(const CommandFields& c, const std::optional<A
     if (v == AuthVerdict::kAccepted) {
       monitor_ = limit_of(c, "monitor: ");
       monitor_arrival_us_ = now_us;
+      last_accepted_us_ = now_us;
       return {GateVerdict::kAccepted, "accepted"};
     }
     auth_reason = snake(v);

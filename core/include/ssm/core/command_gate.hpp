@@ -79,6 +79,8 @@ class CommandGate {
   std::optional<TimeUs> next_change_us(TimeUs now_us) const;
 
   const GateParams& params() const { return params_; }
+  // Arrival of the last authenticated monitor command (for HEALTH).
+  std::optional<TimeUs> last_accepted_us() const { return last_accepted_us_; }
 
  private:
   struct Limit {
@@ -97,6 +99,7 @@ class CommandGate {
   CommandAuthenticator auth_;
   std::optional<Limit> monitor_;     // last authenticated monitor command
   TimeUs monitor_arrival_us_ = 0;
+  std::optional<TimeUs> last_accepted_us_;
   std::string startup_reason_;
   std::map<std::string, Restriction> restrictions_;  // by sender
 };

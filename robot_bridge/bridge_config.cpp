@@ -1,0 +1,136 @@
+#include "robot_bridge/bridge_config.hpp"
+
+#include <cmath>
+
+namespace ssm::robot_bridge {
+
+namespace {
+
+core::DurationUs seconds(const config::Reader& r, std::string_view key, double fallback_s, double lo_s,
+                         double hi_s) {
+  const double v = r.number_or(key, fallback_s);
+  r.require_range(key, v, lo_s, hi_s);
+  return std::isfinite(v) ? core::s_to_us(v) : 0;
+}
+
+void load_model(const config::Reader& r, const std::filesystem::path& model_file, BridgeConfig& cfg) {
+  cfg.robot_model_file = model_file;
+  try {
+    cfg.model = core::load_robot_model(model_file);
+  } catch (const config::ConfigError& e) {
+    for (const auto& p : e.errors().problems())
+      r.problem(r.has("cell") ? "cell" : "robot_model",
+                "robot model '" + model_file.string() + "': " + (p.key.empty() ? "" : p.key + ": ") + p.what);
+  }
+}
+
+}  // namespace
+
+BridgeConfig read_bridge_config(const YAML::Node& root, const std::filesystem::path& file,
+                                config::Errors& errors) {
+  BridgeConfig cfg;
+  cfg.source = file;
+  const config::Reader top(root, "", errors);
+  top.reject_unknown({"robot_bridge"});
+  const config::Reader r = top.child("robot_bridge");
+  if (!r.valid()) return cfg;
+  r.reject_unknown({"controller", "robot_model", "cell", "key_file", "monitor_sender", "channels",
+                    "heartbeat_period_s", "command_timeout_s", "auth", "restriction_hold_s",
+                    "velocity_filter", "ack_timeout_s", "controller_timeout_s", "reconnect",
+                    "health_rate_hz", "instance"});
+
+  if (const config::Reader c = r.child("controller"); c.valid()) {
+    c.reject_unknown({"host", "port"});
+    cfg.controller_host = c.text("host");
+    if (c.has("host") && cfg.controller_host.empty()) c.problem("host", "must not be empty");
+    const long long port = c.integer("port");
+    if (c.has("port")) c.require_range("port", static_cast<double>(port), 1, 65535);
+    cfg.controller_port = static_cast<int>(port);
+  }
+
+  // The robot model: directly, or through a cell file's robot.model.
+  if (r.has("robot_model") == r.has("cell")) {
+    r.problem("robot_model", "give exactly one of robot_model (a robot model file) or cell (a cell file)");
+  } else if (r.has("robot_model")) {
+    load_model(r, config::resolve_path(file, r.text("robot_model")), cfg);
+  } else {
+    const auto cell_file = config::resolve_path(file, r.text("cell"));
+    config::Errors cell_errors;
+    const auto cell_root = config::load_yaml_file(cell_file, cell_errors);
+    if (!cell_root) {
+      r.problem("cell", "cannot load cell file '" + cell_file.string() + "'" +
+                            (cell_errors.empty() ? "" : ": " + cell_errors.problems().front().what));
+    } else {
+      const config::Reader cell_top(*cell_root, "", cell_errors);
+      const config::Reader robot = cell_top.child("robot");
+      const std::string model = robot.valid() ? robot.text("model") : "";
+      if (!cell_errors.empty())
+        r.problem("cell", "cell file '" + cell_file.string() + "' has no robot.model");
+      else
+        load_model(r, config::resolve_path(cell_file, model), cfg);
+    }
+  }
+
+  const std::string key_file = r.text("key_file");
+  if (!key_file.empty()) {
+    cfg.key_file = config::resolve_path(file, key_file);
+    std::string error;
+    if (const auto key = core::load_key_file(cfg.key_file, error)) cfg.key = *key;
+    else r.problem("key_file", error);
+  }
+  cfg.monitor_sender = r.text("monitor_sender");
+  if (r.has("monitor_sender") && cfg.monitor_sender.empty()) r.problem("monitor_sender", "must not be empty");
+
+  if (r.has("channels")) {
+    const config::Reader ch = r.child("channels");
+    ch.reject_unknown({"command", "state", "circles", "health"});
+    cfg.channels.command = ch.text_or("command", cfg.channels.command);
+    cfg.channels.state = ch.text_or("state", cfg.channels.state);
+    cfg.channels.circles = ch.text_or("circles", cfg.channels.circles);
+    cfg.channels.health = ch.text_or("health", cfg.channels.health);
+    for (const char* k : {"command", "state", "circles", "health"})
+      if (ch.has(k) && ch.text(k).empty()) ch.problem(k, "must not be empty");
+  }
+
+  // The controller's watchdog (default 0.2 s) wants >= 4 heartbeats in it.
+  cfg.heartbeat_period_us = seconds(r, "heartbeat_period_s", 0.05, 0.001, 0.2);
+  cfg.command_timeout_us = seconds(r, "command_timeout_s", 0.1, 0.001, 5.0);
+  if (r.has("auth")) {
+    const config::Reader a = r.child("auth");
+    a.reject_unknown({"max_age_s", "max_skew_s"});
+    cfg.auth.max_age_us = seconds(a, "max_age_s", 0.5, 0.001, 60.0);
+    cfg.auth.max_skew_us = seconds(a, "max_skew_s", 0.2, 0.0, 60.0);
+  }
+  cfg.restriction_hold_us = seconds(r, "restriction_hold_s", 1.0, 0.0, 3600.0);
+  if (r.has("velocity_filter")) {
+    const config::Reader v = r.child("velocity_filter");
+    v.reject_unknown({"tau_s", "max_gap_s"});
+    cfg.velocity.tau_s = v.number_or("tau_s", 0.02);
+    v.require_range("tau_s", cfg.velocity.tau_s, 0.0, 10.0);
+    cfg.velocity.max_gap_s = v.number_or("max_gap_s", 0.5);
+    v.require_range("max_gap_s", cfg.velocity.max_gap_s, 0.001, 60.0);
+  }
+  cfg.ack_timeout_us = seconds(r, "ack_timeout_s", 0.1, 0.001, 10.0);
+  cfg.controller_timeout_us = seconds(r, "controller_timeout_s", 0.5, 0.01, 60.0);
+  if (r.has("reconnect")) {
+    const config::Reader rc = r.child("reconnect");
+    rc.reject_unknown({"min_s", "max_s"});
+    cfg.reconnect_min_us = seconds(rc, "min_s", 0.1, 0.001, 60.0);
+    cfg.reconnect_max_us = seconds(rc, "max_s", 2.0, 0.001, 600.0);
+    if (cfg.reconnect_max_us < cfg.reconnect_min_us) rc.problem("max_s", "must be >= min_s");
+  }
+  cfg.health_rate_hz = r.number_or("health_rate_hz", 2.0);
+  r.require_range("health_rate_hz", cfg.health_rate_hz, 1.0, 10.0);
+  cfg.instance = r.text_or("instance", cfg.model.name.empty() ? "robot" : cfg.model.name);
+  return cfg;
+}
+
+BridgeConfig load_bridge_config(const std::filesystem::path& file) {
+  config::Errors errors;
+  BridgeConfig cfg;
+  if (const auto root = config::load_yaml_file(file, errors)) cfg = read_bridge_config(*root, file, errors);
+  if (!errors.empty()) throw config::ConfigError(file.string(), std::move(errors));
+  return cfg;
+}
+
+}  // namespace ssm::robot_bridge

@@ -1,0 +1,60 @@
+#pragma once
+// robot_bridge configuration (YAML, validated at start-up, every problem
+// listed by key). Schema in robot_bridge/README.md:
+//
+//   robot_bridge:
+//     controller: {host: 127.0.0.1, port: 30002}
+//     robot_model: ../robots/rail7.yaml     # or  cell: ../cells/nist_testbed.yaml (its robot.model)
+//     key_file: ../keys/demo_cell.key
+//     monitor_sender: ssm_monitor
+//     ... optional timing keys with the defaults below
+#include <filesystem>
+#include <string>
+
+#include "ssm/core/command_auth.hpp"
+#include "ssm/core/config.hpp"
+#include "ssm/core/robot_model.hpp"
+#include "ssm/core/time.hpp"
+#include "ssm/core/velocity_filter.hpp"
+
+namespace ssm::robot_bridge {
+
+struct Channels {
+  std::string command = "SSM_COMMAND";
+  std::string state = "ROBOT_STATE";
+  std::string circles = "ROBOT_CIRCLES";
+  std::string health = "HEALTH";
+};
+
+struct BridgeConfig {
+  std::filesystem::path source;  // the file it came from (for messages)
+  std::string controller_host;
+  int controller_port = 0;
+  std::filesystem::path robot_model_file;
+  core::RobotModel model;
+  std::filesystem::path key_file;
+  core::AuthKey key{};
+  std::string monitor_sender;
+  Channels channels;
+  core::DurationUs heartbeat_period_us = 50'000;
+  core::DurationUs command_timeout_us = 100'000;
+  core::AuthWindow auth;                        // max_age 0.5 s, max_skew 0.2 s
+  core::DurationUs restriction_hold_us = 1'000'000;
+  core::VelocityFilterParams velocity;          // tau 0.02 s, max_gap 0.5 s
+  core::DurationUs ack_timeout_us = 100'000;
+  core::DurationUs controller_timeout_us = 500'000;
+  core::DurationUs reconnect_min_us = 100'000;
+  core::DurationUs reconnect_max_us = 2'000'000;
+  double health_rate_hz = 2.0;
+  std::string instance;  // HEALTH instance; default the robot model's name
+};
+
+// Reads the `robot_bridge` mapping of `root`; relative paths resolve against
+// `file`. Every problem goes into `errors`.
+BridgeConfig read_bridge_config(const YAML::Node& root, const std::filesystem::path& file,
+                                config::Errors& errors);
+
+// Loads and validates a file; throws config::ConfigError listing every problem.
+BridgeConfig load_bridge_config(const std::filesystem::path& file);
+
+}  // namespace ssm::robot_bridge

@@ -1,0 +1,38 @@
+// robot_bridge --config FILE [--lcm-url URL]: the robot controller's line
+// protocol (PROTOCOL.md) <-> LCM. See README.md.
+#include <spdlog/spdlog.h>
+
+#include "robot_bridge/bridge_app.hpp"
+#include "ssm/common/process.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"robot_bridge: connects to the robot controller (robot_bridge/PROTOCOL.md), publishes\n"
+               "ROBOT_STATE and ROBOT_CIRCLES, forwards authenticated SSM_COMMANDs, stops the robot\n"
+               "when the monitor falls silent. Research tool, not a certified safety device."};
+  std::string config_file;
+  app.add_option("--config", config_file, "robot_bridge YAML configuration (schema in robot_bridge/README.md)")
+      ->required();
+  ssm::common::CommonOptions opts;
+  ssm::common::add_common_options(app, opts);
+  CLI11_PARSE(app, argc, argv);
+  ssm::common::setup_logging("robot_bridge", opts.log_level);
+
+  ssm::robot_bridge::BridgeConfig config;
+  try {
+    config = ssm::robot_bridge::load_bridge_config(config_file);
+  } catch (const std::exception& e) {
+    spdlog::critical("{}", e.what());
+    return 2;
+  }
+  lcm::LCM lcm(ssm::common::resolve_lcm_url(opts.lcm_url));
+  if (!lcm.good()) {
+    spdlog::critical("cannot open LCM (url '{}')", ssm::common::resolve_lcm_url(opts.lcm_url));
+    return 3;
+  }
+  ssm::common::install_signal_handlers();
+  ssm::common::SystemClock clock;
+  ssm::robot_bridge::BridgeApp bridge(lcm, clock, std::move(config));
+  while (!ssm::common::shutdown_requested()) bridge.spin_once(100);
+  spdlog::info("robot_bridge: shutting down (the controller stops when the bridge falls silent)");
+  return 0;
+}
