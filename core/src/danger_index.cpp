@@ -36,10 +36,11 @@ std::optional<MassMatrix3> operational_mass_matrix(const Eigen::MatrixXd& m_q,
   const Eigen::LLT<Eigen::MatrixXd> llt(m_q);
   if (llt.info() != Eigen::Success) return std::nullopt;
   const MassMatrix3 inv_m_v = j_v * llt.solve(j_v.transpose());  // J M^-1 J^T
-  const Eigen::LLT<MassMatrix3> llt_v(inv_m_v);
-  if (llt_v.info() != Eigen::Success) return std::nullopt;  // singular: J_v lost rank
-  MassMatrix3 m_v = llt_v.solve(MassMatrix3::Identity());
-  return 0.5 * (m_v + m_v.transpose());
+  // Singular when J_v has lost rank (the point cannot move in some direction).
+  const Eigen::SelfAdjointEigenSolver<MassMatrix3> es(0.5 * (inv_m_v + inv_m_v.transpose()));
+  const Eigen::Vector3d ev = es.eigenvalues();
+  if (es.info() != Eigen::Success || !(ev(0) > 1e-12 * ev(2))) return std::nullopt;
+  return MassMatrix3(es.eigenvectors() * ev.cwiseInverse().asDiagonal() * es.eigenvectors().transpose());
 }
 
 std::optional<PrincipalMasses> principal_masses(const MassMatrix3& m_v_kg) {

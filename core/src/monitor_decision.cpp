@@ -191,7 +191,8 @@ ReleaseState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs no
     if (cfg.slow_enabled) {
       if (cfg.slow_caps_m_s.empty()) {
         double c = cap_strict <= prev_allowed ? cap_strict : std::max(prev_allowed, cap_hyst);
-        c = std::min(c, top);
+        // 1 nm/s below the root so that rounding cannot fail the check at D = S.
+        c = std::min(c - 1e-9, top);
         if (c >= cfg.slow_min_cap_m_s && ev.cap_ok(out.pairs, c)) chosen = c;
       } else {
         for (double c : cfg.slow_caps_m_s)
