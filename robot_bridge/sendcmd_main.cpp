@@ -1,6 +1,7 @@
 // robot_bridge_sendcmd: publishes SSM_COMMAND messages, signed with a key file
 // or unsigned. For operators (stop the robot from a terminal) and for tests
 // (play the monitor, or an attacker). See robot_bridge/README.md.
+#include <lcm/lcm-cpp.hpp>
 #include <spdlog/spdlog.h>
 
 #include <chrono>

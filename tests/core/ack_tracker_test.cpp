@@ -39,8 +39,8 @@ TEST(AckTracker, OnTimeMissingLateAndUnknown) {
 TEST(AckTracker, StaysBoundedWhenNothingIsAcknowledged) {
   AckTracker t(100'000);
   for (int i = 0; i < 100'000; ++i) {
-    t.sent(i, BridgeOp::kHeartbeat, kT0 + i * 50'000);
-    t.expire(kT0 + i * 50'000);
+    t.sent(i, BridgeOp::kHeartbeat, kT0 + TimeUs{i} * 50'000);
+    t.expire(kT0 + TimeUs{i} * 50'000);
   }
   EXPECT_LE(t.pending(), 1024u);
 }

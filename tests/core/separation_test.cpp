@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace ssm::core {
 
 // SPEC 7 worked example: K_H 2.0, K_R 0.5, T_R 0.41, A 5.0, C 0.9 -> S 2.15 m.

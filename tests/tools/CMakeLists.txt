@@ -7,11 +7,11 @@ target_link_libraries(health_beacon PRIVATE ssm_common ssm_warnings PkgConfig::L
 
 set(tools_test_sources report_app_test.cpp)
 set(tools_test_libs ssm_report_lib)
-if(TARGET ssm_viewer_lib)
+if(TARGET ssm_viewer_lib AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viewer_render_test.cpp)
   list(APPEND tools_test_sources viewer_render_test.cpp)
   list(APPEND tools_test_libs ssm_viewer_lib)
 endif()
-if(TARGET ssm_launch_lib)
+if(TARGET ssm_launch_lib AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/launch_config_test.cpp)
   list(APPEND tools_test_sources launch_config_test.cpp)
   list(APPEND tools_test_libs ssm_launch_lib)
 endif()

@@ -7,17 +7,12 @@
 #include "ssm/core/cell_config.hpp"
 #include "ssm/core/geometry.hpp"
 #include "ssm/core/scan.hpp"
+#include "ssm/core/scan_raycast.hpp"
 
 namespace ssm::core {
 
-struct SynthScene {
-  std::vector<Circle> circles;
-  std::vector<Segment> segments;
-};
-
-// Range along the ray from `origin` in direction `dir` (unit), or INFINITY.
-double ray_circle(Point2 origin, Point2 dir, const Circle& c);
-double ray_segment(Point2 origin, Point2 dir, const Segment& s);
+// The simulator's scene type: the same ray caster serves sim and tests.
+using SynthScene = Scene;
 
 std::vector<float> synth_ranges(const ScannerConfig& scanner, const SynthScene& scene);
 Scan synth_scan(const ScannerConfig& scanner, const SynthScene& scene, TimeUs stamp_us);
