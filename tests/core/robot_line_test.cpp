@@ -12,18 +12,18 @@ const char* kExampleState =
     "STATE 1 12.004 -1.000000 0.000000 1.370780 3.141593 0.000000 0.000000 7 -1.078275 1.570796 "
     "-1.047198 -1.047198 -2.617994 -1.570796 0.000000 1 1 0 0 0.500000 0.000000 PAUSED";
 
+// By value: the parsed line is a temporary at every call site.
 template <typename T>
-const T& as(const Parsed<ControllerLine>& p) {
+T as(const Parsed<ControllerLine>& p) {
   EXPECT_TRUE(p) << p.error;
-  static const T empty{};
-  if (!p) return empty;
+  if (!p) return T{};
   EXPECT_TRUE(std::holds_alternative<T>(*p.value));
-  return std::holds_alternative<T>(*p.value) ? std::get<T>(*p.value) : empty;
+  return std::holds_alternative<T>(*p.value) ? std::get<T>(*p.value) : T{};
 }
 
 TEST(RobotLine, ParsesTheExampleState) {
   const auto p = parse_controller_line(kExampleState);
-  const State& s = as<State>(p);
+  const State s = as<State>(p);
   EXPECT_EQ(s.seq, 1);
   EXPECT_DOUBLE_EQ(s.time_s, 12.004);
   EXPECT_DOUBLE_EQ(s.tcp_xyz_m[0], -1.0);
@@ -43,12 +43,12 @@ TEST(RobotLine, ParsesTheExampleState) {
 }
 
 TEST(RobotLine, ParsesHelloAndAcks) {
-  const Hello& h = as<Hello>(parse_controller_line("HELLO 1 rail7 7"));
+  const Hello h = as<Hello>(parse_controller_line("HELLO 1 rail7 7"));
   EXPECT_EQ(h, (Hello{1, "rail7", 7}));
-  const Ack& ok = as<Ack>(parse_controller_line("ACK 2 OK\r"));
+  const Ack ok = as<Ack>(parse_controller_line("ACK 2 OK\r"));
   EXPECT_EQ(ok, (Ack{2, true, ""}));
   // Multiple spaces anywhere; the reason text comes back single-spaced.
-  const Ack& err = as<Ack>(parse_controller_line("  ACK   17 ERR   bad  limit "));
+  const Ack err = as<Ack>(parse_controller_line("  ACK   17 ERR   bad  limit "));
   EXPECT_EQ(err, (Ack{17, false, "bad limit"}));
 }
 
