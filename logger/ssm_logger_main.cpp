@@ -5,6 +5,7 @@
 
 #include "ssm/common/clock.hpp"
 #include "ssm/common/process.hpp"
+#include "ssm/logger/lcm_url.hpp"
 #include "ssm/logger/recorder.hpp"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   std::string output;
   double split_mb = 0;
   std::size_t queue_mb = opts.queue_bytes >> 20;
+  double recv_buf_mb = 4;
   app.add_option("-o,--output", output, "Log file to create; an existing file is never overwritten")->required();
   app.add_option("--channels", opts.channels, "Record only channels whose whole name matches this regex (default: all)");
   app.add_option("--exclude", opts.exclude, "Do not record channels whose whole name matches this regex");
@@ -29,6 +31,10 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_option("--health-hz", opts.health_rate_hz, "HEALTH publishing rate, 1-10 Hz")->capture_default_str()
       ->check(CLI::Range(1.0, 10.0));
+  app.add_option("--recv-buf-mb", recv_buf_mb,
+                 "Kernel UDP receive buffer to ask for, MiB, added to a udpm:// URL without recv_buf_size "
+                 "(the kernel caps it at net.core.rmem_max; 0 = leave LCM's default)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   common::add_common_options(app, common_opts);
   CLI11_PARSE(app, argc, argv);
   common::setup_logging("ssm_logger", common_opts.log_level);
@@ -37,9 +43,11 @@ int main(int argc, char** argv) {
   opts.queue_bytes = queue_mb << 20;
 
   common::install_signal_handlers();
-  lcm::LCM lcm(common::resolve_lcm_url(common_opts.lcm_url));
+  const std::string url = logger::with_recv_buf_size(common::resolve_lcm_url(common_opts.lcm_url),
+                                                     static_cast<std::size_t>(recv_buf_mb * (1 << 20)));
+  lcm::LCM lcm(url);
   if (!lcm.good()) {
-    spdlog::critical("cannot open LCM ({})", common::resolve_lcm_url(common_opts.lcm_url));
+    spdlog::critical("cannot open LCM ({})", url);
     return 1;
   }
   common::SystemClock clock;

@@ -4,6 +4,9 @@
 
 #include <chrono>
 
+#include "ssm/core/lcm_json.hpp"
+#include "ssm/logger/lcm_types.hpp"
+
 namespace ssm::logger {
 
 Recorder::Recorder(lcm::LCM& lcm, const common::Clock& clock, RecorderOptions options)
@@ -31,6 +34,12 @@ void Recorder::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& cha
   }
   received_.fetch_add(1, std::memory_order_relaxed);
   const auto* p = static_cast<const uint8_t*>(rbuf->data);
+  // Recorded whatever it holds (a log keeps what was on the wire), but
+  // counted, so that HEALTH shows a sender of malformed or foreign messages.
+  if (const auto fp = core::lcm_json::read_fingerprint(p, rbuf->data_size); !fp)
+    decode_errors_.fetch_add(1, std::memory_order_relaxed);
+  else if (!builtin_types().find_by_fingerprint(*fp))
+    unknown_type_.fetch_add(1, std::memory_order_relaxed);
   queue_.try_push(QueuedEvent{channel, rbuf->recv_utime, std::vector<uint8_t>(p, p + rbuf->data_size)});
 }
 
@@ -79,8 +88,10 @@ void Recorder::stop() {
   if (thread_.joinable()) thread_.join();
   writer_.reset();  // closes the file
   const RecorderStats s = stats();
-  spdlog::info("stopped: received {} written {} dropped {} write errors {} ({} bytes in {} file(s))", s.received,
-               s.written, s.dropped, s.write_errors, s.bytes_written, s.parts);
+  spdlog::info("stopped: received {} written {} dropped {} write errors {} ({} bytes in {} file(s); "
+               "{} too short for a fingerprint, {} of unknown type)",
+               s.received, s.written, s.dropped, s.write_errors, s.bytes_written, s.parts, s.decode_errors,
+               s.unknown_type);
 }
 
 RecorderStats Recorder::stats() const {
@@ -91,6 +102,8 @@ RecorderStats Recorder::stats() const {
   s.dropped = queue_.dropped();
   s.write_errors = write_errors_.load();
   s.bytes_written = bytes_written_.load();
+  s.decode_errors = decode_errors_.load();
+  s.unknown_type = unknown_type_.load();
   s.queue_depth = queue_.depth();
   s.queue_high_water = queue_.high_water();
   s.parts = parts_.load();
@@ -110,8 +123,15 @@ void Recorder::poll() {
   health_.count("write_errors", static_cast<double>(s.write_errors - reported_.write_errors));
   health_.set("queue_depth", static_cast<double>(s.queue_depth));
   health_.set("queue_high_water", static_cast<double>(s.queue_high_water));
+  health_.count("decode_errors", static_cast<double>(s.decode_errors - reported_.decode_errors));
+  health_.count("unknown_type", static_cast<double>(s.unknown_type - reported_.unknown_type));
   health_.set("bytes_written", static_cast<double>(s.bytes_written));
   health_.set("files", s.parts);
+  const core::TimeUs now = clock_.now_us();
+  if (last_publish_us_ != 0 && now > last_publish_us_)
+    health_.set("write_mb_s", static_cast<double>(s.bytes_written - bytes_at_publish_) / core::us_to_s(now - last_publish_us_) * 1e-6);
+  else
+    health_.set("write_mb_s", 0.0);
   reported_ = s;
   if (s.write_errors > 0)
     health_.set_level(ssm::health_t::LEVEL_ERROR, std::to_string(s.write_errors) + " write errors");
@@ -119,7 +139,10 @@ void Recorder::poll() {
     health_.set_level(ssm::health_t::LEVEL_WARN, std::to_string(s.dropped) + " messages dropped (queue full)");
   else
     health_.set_level(ssm::health_t::LEVEL_OK, "recording to " + current_file().string());
-  health_.maybe_publish(clock_.now_us());
+  if (health_.maybe_publish(now)) {
+    bytes_at_publish_ = s.bytes_written;
+    last_publish_us_ = now;
+  }
 }
 
 }  // namespace ssm::logger

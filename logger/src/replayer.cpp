@@ -43,9 +43,12 @@ std::optional<core::TimeUs> Replayer::step() {
   for (std::size_t n = 0; next_ < selected_.size() && n < kMaxBatch; ++n) {
     if (due_us(next_) > now) return due_us(next_);
     const EventView ev = reader_.event(selected_[next_]);
-    lcm_.publish(out_channel_[reader_.index()[selected_[next_]].channel_id], ev.data,
-                 static_cast<unsigned int>(ev.size));
+    lag_us_ = opts_.speed == 0 ? 0 : now - due_us(next_);
+    if (lcm_.publish(out_channel_[reader_.index()[selected_[next_]].channel_id], ev.data,
+                     static_cast<unsigned int>(ev.size)) != 0)
+      ++publish_errors_;
     ++published_;
+    published_bytes_ += ev.size;
     ++next_;
   }
   if (next_ < selected_.size()) return now;
@@ -53,8 +56,21 @@ std::optional<core::TimeUs> Replayer::step() {
 }
 
 void Replayer::publish_health() {
+  health_.count("published", static_cast<double>(published_ - published_reported_));
+  health_.count("published_bytes", static_cast<double>(published_bytes_ - bytes_reported_));
+  health_.count("publish_errors", static_cast<double>(publish_errors_ - errors_reported_));
+  published_reported_ = published_;
+  bytes_reported_ = published_bytes_;
+  errors_reported_ = publish_errors_;
   health_.set("selected_events", static_cast<double>(selected_.size()));
-  health_.set("published", static_cast<double>(published_));
+  health_.set("lag_ms", static_cast<double>(lag_us_) * 1e-3);
+  health_.set("truncated_tail_bytes", static_cast<double>(reader_.truncated_tail_bytes()));
+  if (publish_errors_ > 0)
+    health_.set_level(ssm::health_t::LEVEL_ERROR, std::to_string(publish_errors_) + " publish errors");
+  else if (reader_.truncated_tail_bytes() > 0)
+    health_.set_level(ssm::health_t::LEVEL_WARN, "log ends in a cut-off event (ignored)");
+  else
+    health_.set_level(ssm::health_t::LEVEL_OK, "replaying " + reader_.path().filename().string());
   health_.set("loops", loops_);
   health_.set("position_s", next_ < selected_.size() && started_
                                 ? core::us_to_s(reader_.index()[selected_[next_]].utime - reader_.start_utime())

@@ -103,5 +103,36 @@ TEST(Recorder, SplitsIntoParts) {
   EXPECT_EQ(LogReader(dir / "split.lcm.0001").size(), 3u);
 }
 
+TEST(Recorder, RecordsButCountsShortAndUnknownPayloads) {
+  testing::TempDir dir;
+  lcm::LCM lcm("memq://");
+  common::ManualClock clock;
+  HealthSink health;
+  lcm.subscribe("HEALTH", &HealthSink::on, &health);
+  RecorderOptions opts;
+  opts.output = dir / "foreign.lcm";
+  opts.exclude = "HEALTH";
+  Recorder rec(lcm, clock, opts);
+  const uint8_t unknown[12] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  const uint8_t short_payload[3] = {1, 2, 3};
+  const auto scan = ssm::testing::make_scan(1, 1, "A");
+  lcm.publish("FOREIGN", unknown, sizeof unknown);
+  lcm.publish("SHORT", short_payload, sizeof short_payload);
+  lcm.publish("SHORT", short_payload, 0);
+  lcm.publish("SCAN_A", &scan);
+  while (lcm.handleTimeout(0) > 0) {}
+  rec.poll();
+  while (lcm.handleTimeout(0) > 0) {}
+  rec.stop();
+  const RecorderStats s = rec.stats();
+  EXPECT_EQ(s.written, 4u);  // a log keeps what was on the wire
+  EXPECT_EQ(s.decode_errors, 2u);
+  EXPECT_EQ(s.unknown_type, 1u);
+  ASSERT_EQ(health.got.size(), 1u);
+  EXPECT_EQ(metric(health.got[0], "decode_errors"), 2.0);
+  EXPECT_EQ(metric(health.got[0], "unknown_type"), 1.0);
+  EXPECT_EQ(LogReader(dir / "foreign.lcm").size(), 4u);
+}
+
 }  // namespace
 }  // namespace ssm::logger

@@ -37,6 +37,8 @@ struct RecorderStats {
   uint64_t dropped = 0;    // queue full
   uint64_t write_errors = 0;
   uint64_t bytes_written = 0;
+  uint64_t decode_errors = 0;  // payload too short to hold an LCM fingerprint (still recorded)
+  uint64_t unknown_type = 0;   // fingerprint of no lcmtypes/ type (still recorded)
   std::size_t queue_depth = 0, queue_high_water = 0;
   int parts = 0;
 };
@@ -73,8 +75,11 @@ class Recorder {
   bool stopped_ = false;
 
   std::atomic<uint64_t> received_{0}, filtered_{0}, written_{0}, write_errors_{0}, bytes_written_{0};
+  std::atomic<uint64_t> decode_errors_{0}, unknown_type_{0};
   std::atomic<int> parts_{1};
   RecorderStats reported_;  // what HEALTH has counted so far (main thread)
+  uint64_t bytes_at_publish_ = 0;  // for write_mb_s, over the last HEALTH interval
+  core::TimeUs last_publish_us_ = 0;
 };
 
 }  // namespace ssm::logger

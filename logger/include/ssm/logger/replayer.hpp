@@ -42,6 +42,7 @@ class Replayer {
 
   std::size_t selected() const { return selected_.size(); }
   uint64_t published() const { return published_; }
+  uint64_t publish_errors() const { return publish_errors_; }
   int loops_done() const { return loops_; }
 
  private:
@@ -59,7 +60,9 @@ class Replayer {
   bool started_ = false;
   int64_t t0_us_ = 0;       // wall time of the first selected event of this pass
   int64_t base_utime_ = 0;  // its log time
-  uint64_t published_ = 0;
+  uint64_t published_ = 0, publish_errors_ = 0, published_reported_ = 0, errors_reported_ = 0;
+  uint64_t published_bytes_ = 0, bytes_reported_ = 0;
+  int64_t lag_us_ = 0;  // how late the last event went out against its schedule
   int loops_ = 0;
 };
 
