@@ -1,11 +1,22 @@
 #!/usr/bin/env bash
 # Logger round trip over real LCM multicast (inside the private network
-# namespace ctest gives us, see netns_run.sh):
-#   10 000 mixed messages (two 1081-beam scanners at 200 Hz among them)
-#   -> ssm_logger records all of them (zero drops)
-#   -> ssm_replay plays the file at 10x -> a second ssm_logger records
-#      exactly the same payloads in the same order
-#   -> lcm-logplayer (the Debian tool) plays our file -> same payloads again.
+# namespace ctest gives us, see netns_run.sh). SPEC section 8, issue 2:
+#  1. lcm_stress_publisher sends 10 000 messages of every type at their
+#     nominal rates (two 1081-beam scanners at 200 Hz among them) plus two
+#     foreign payloads -> ssm_logger records them all (zero drops) and
+#     flushes on SIGTERM; the file is complete while it records, too.
+#  2. ssm_logtool info: counts per channel equal what was published; dump:
+#     one JSON line per event, fields checked for every type, the foreign
+#     payloads as size + fingerprint.
+#  3. ssm_replay --speed 10 --channels/--exclude/--remap into a second
+#     ssm_logger with --split-mb: the same payloads, renamed, in numbered parts.
+#  4. ssm_replay --start/--end (time seek) equals ssm_logtool cut of the range;
+#     --loop repeats the range.
+#  5. lcm-logplayer (the Debian tool) plays our file: same payloads.
+#  6. a copy cut at an arbitrary byte reads back to its last whole event;
+#     garbage is rejected with a clear message; existing files are never
+#     overwritten.
+# Must stay well under 60 s (about 15 s here).
 set -euo pipefail
 BIN=${SSM_BIN:?set SSM_BIN to build/bin}
 export LCM_DEFAULT_URL='udpm://239.255.76.67:7667?ttl=0'
@@ -17,57 +28,186 @@ cleanup() {
 }
 trap cleanup EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+T0=$(date +%s.%N)
 
-# start_logger NAME: records everything but the loggers' own HEALTH into $work/NAME.lcm.
+# start_logger NAME ARGS...: records into $work/NAME.lcm; sets logger_pid.
 start_logger() {
-  "$BIN/ssm_logger" -o "$work/$1.lcm" --exclude HEALTH 2>"$work/$1.err" &
+  local name=$1; shift
+  "$BIN/ssm_logger" -o "$work/$name.lcm" "$@" 2>"$work/$name.err" &
   logger_pid=$!
   pids+=("$logger_pid")
-  for _ in $(seq 100); do
-    grep -q "recording to" "$work/$1.err" && return 0
+  for _ in $(seq 200); do
+    grep -q "recording to" "$work/$name.err" && return 0
     sleep 0.05
   done
-  cat "$work/$1.err" >&2
-  fail "ssm_logger $1 did not start"
+  cat "$work/$name.err" >&2
+  fail "ssm_logger $name did not start"
 }
-# stop_logger NAME: SIGINT, wait, expect a clean exit and zero drops.
+# stop_logger NAME [SIGNAL]: expects a clean exit (0) and zero drops.
 stop_logger() {
   sleep 0.3  # let the last datagrams arrive
-  kill -INT "$logger_pid"
-  wait "$logger_pid" || fail "ssm_logger $1 exited with $?"
+  kill "-${2:-INT}" "$logger_pid"
+  local rc=0
+  wait "$logger_pid" || rc=$?
+  [[ $rc == 0 ]] || { cat "$work/$1.err" >&2; fail "ssm_logger $1 exited with $rc on SIG${2:-INT}"; }
   grep -q "dropped 0 write errors 0" "$work/$1.err" || { cat "$work/$1.err" >&2; fail "ssm_logger $1 dropped messages"; }
   grep "stopped:" "$work/$1.err"
 }
 events() { "$BIN/ssm_logtool" info "$1" | awk '/^events:/ {print $2}'; }
+count_of() { "$BIN/ssm_logtool" info "$1" | awk -v c="$2" '$1 == c {print $2}'; }
 
-echo "== 1. publish 10000 mixed messages, record them"
-start_logger first
-"$BIN/lcm_stress_publisher" --count 10000
-stop_logger first
-"$BIN/ssm_logtool" info "$work/first.lcm"
-n=$(events "$work/first.lcm")
-[[ "$n" == 10000 ]] || fail "first recording has $n events, want 10000"
-"$BIN/ssm_logtool" info "$work/first.lcm" | grep -E '^SCAN_A +1010 +200\.00 .* ssm\.laser_scan_t$' >/dev/null \
-  || fail "SCAN_A is not 1010 laser scans at 200 Hz"
+echo "== 1. publish 10000 mixed messages + 2 foreign ones, record them, stop with SIGTERM"
+start_logger first --exclude HEALTH
+"$BIN/lcm_stress_publisher" --count 10000 --foreign | tee "$work/published.txt"
+sleep 0.8  # more than --flush-ms (250): the live file must already be complete
+live=$(events "$work/first.lcm")
+[[ "$live" == 10002 ]] || fail "while recording, the flushed file holds $live events, want 10002"
+stop_logger first TERM
+grep -q "1 too short for a fingerprint, 1 of unknown type" "$work/first.err" \
+  || fail "the logger did not count the foreign payloads: $(grep stopped: "$work/first.err")"
 
-echo "== 2. replay at 10x, record again"
-start_logger second
+echo "== 2. info and dump"
+"$BIN/ssm_logtool" info "$work/first.lcm" | tee "$work/first.info"
+[[ $(events "$work/first.lcm") == 10002 ]] || fail "first recording does not hold 10002 events"
+for kv in $(sed 's/^published [0-9]* messages://' "$work/published.txt"); do
+  ch=${kv%=*} want=${kv#*=}
+  got=$(count_of "$work/first.lcm" "$ch")
+  [[ "$got" == "$want" ]] || fail "info: $ch has ${got:-no} events, published $want"
+done
+awk '$1 == "SCAN_A" && $5 == "ssm.laser_scan_t" && $3 > 190 && $3 < 210 {ok=1} END {exit !ok}' "$work/first.info" \
+  || fail "info: SCAN_A is not ssm.laser_scan_t at about 200 Hz"
+grep -qE '^FOREIGN +1 .* unknown 0x0123456789abcdef$' "$work/first.info" || fail "info: FOREIGN not shown as unknown"
+
+"$BIN/ssm_logtool" dump "$work/first.lcm" >"$work/first.jsonl"
+[[ $(wc -l <"$work/first.jsonl") == 10002 ]] || fail "dump: not one line per event"
+for t in laser_scan_t:2020 track_list_t:1010 occlusion_map_t:253 robot_state_t:2525 robot_circles_t:2525 \
+         ssm_command_t:101 ssm_status_t:1010 ground_truth_t:505 health_t:51; do
+  n=$(grep -c "^{\"channel\":\"[A-Z_]*\",\"utime\":[0-9]*,\"type\":\"ssm.${t%:*}\",\"msg\":{\"utime\":" "$work/first.jsonl" || true)
+  [[ "$n" == "${t#*:}" ]] || fail "dump: $n lines of ssm.${t%:*}, want ${t#*:}"
+done
+# The first message of each stream, field by field (values from
+# tests/logger/test_messages.hpp, message number 0, stamped 1700000000000000).
+first_msg() { grep -m1 "^{\"channel\":\"$1\"," "$work/first.jsonl" | sed 's/^.*"msg"://'; }
+expect_msg() {
+  local got
+  got=$(first_msg "$1")
+  [[ "$got" == "$2" ]] || fail "dump of $1:"$'\n'"  got  $got"$'\n'"  want $2"
+}
+expect_msg ROBOT_STATE '{"utime":1700000000000000,"controller_utime":0,"seq":0,"tcp_x_m":0.4,"tcp_y_m":0.1,"tcp_z_m":0.3,"tcp_roll_rad":3.14159,"tcp_pitch_rad":0,"tcp_yaw_rad":-1.5,"njoints":6,"joint_positions":[0.1,-0.2,0.3,-0.4,0.5,-0.6],"config_shoulder":1,"config_elbow":0,"config_wrist":1,"wrist_turns":-1,"commanded_speed_m_s":0.5,"speed_override":0.75,"motion_state":0,"last_ack_seq":-1}}'
+expect_msg SSM_COMMAND '{"utime":1700000000000000,"seq":0,"sender":"ssm_monitor","op":1,"speed_limit_m_s":0.25,"reason":"human \"3\" within 1.2 m\n","object_id":3,"robot_circle":"tool","auth_valid":1,"auth_tag":[7,15,23,31,39,47,55,63,71,79,87,95,103,111,119,127,135,143,151,159,167,175,183,191,199,207,215,223,231,239,247,255]}}'
+expect_msg OCCLUSION '{"utime":1700000000000000,"tracker_name":"legs","npolygons":2,"polygons":[{"kind":0,"npoints":3,"x_m":[0,0.5,1],"y_m":[-0,-0.25,-0.5]},{"kind":1,"npoints":4,"x_m":[1,1.5,2,2.5],"y_m":[-0,-0.25,-0.5,-0.75]}]}}'
+expect_msg GROUND_TRUTH '{"utime":1700000000000000,"tcp_x_m":0.4,"tcp_y_m":0.1,"tcp_z_m":0.3,"tcp_vx_m_s":0.2,"tcp_vy_m_s":0,"tcp_speed_m_s":0.2,"robot_motion":0,"contact_threshold_m":0.45,"contact":0,"contact_human_id":-1,"min_distance_m":1.75,"nhumans":1,"humans":[{"id":7,"x_m":2,"y_m":-1,"vx_m_s":-0.5,"vy_m_s":0}]}}'
+expect_msg HEALTH_SIM '{"utime":1700000000000000,"process":"scanner_driver","instance":"A","level":1,"status_text":"late scans","nmetrics":2,"metric_names":["scan_rate_hz","decode_errors"],"metric_values":[199.5,"inf"]}}'
+first_msg ROBOT_CIRCLES | grep -q '^{"utime":1700000000000000,"commanded_speed_m_s":0.5,"speed_override":1,"motion_state":1,"ncircles":4,"circles":\[{"name":"tool","x_m":0,"y_m":0,"vx_m_s":0,"vy_m_s":-0,"radius_m":0.15},{"name":"forearm",' \
+  || fail "dump of ROBOT_CIRCLES: $(first_msg ROBOT_CIRCLES)"
+first_msg TRACKS | grep -q '^{"utime":1700000000000000,"tracker_name":"legs","seq":0,"status":0,"status_text":"ok","nscans":2,"scan_ids":\["A","B"\],"scan_utimes":\[1699999999999900,1700000000000000\],"processing_time_us":150,"ntracks":3,"tracks":\[{"id":1,"state":1,"x_m":2,"y_m":-0.5,"vx_m_s":0.25,"vy_m_s":-0.125,"radius_m":0.3,"covariance":\[\[0.01,0.001,0.002,0.003\],' \
+  || fail "dump of TRACKS: $(first_msg TRACKS | cut -c1-300)"
+first_msg SSM_STATUS | grep -q '^{"utime":1700000000000000,"mode":1,"state":1,"speed_limit_m_s":0.25,"reason":"margin 0.25 m","decisive_pair":1,"min_margin_m":0.25,"tracks_age_s":0.01,"robot_age_s":0.004,"occlusion_age_s":"nan","npairs":2,"pairs":\[{"object_id":1,"robot_circle":"forearm","distance_m":1.5,' \
+  || fail "dump of SSM_STATUS: $(first_msg SSM_STATUS | cut -c1-300)"
+scan=$(first_msg SCAN_A)
+[[ "$scan" == '{"utime":1700000000000000,"device_utime":1000,"scanner_id":"A","seq":0,"angle_min_rad":-2.35619449,"angle_increment_rad":0.004363323,"range_min_m":0.05,"range_max_m":30,"scan_time_s":0.005,"nranges":1081,"ranges_m":[0,0.501,0.502,'* ]] \
+  || fail "dump of SCAN_A: ${scan:0:300}"
+ranges=$(sed 's/.*"ranges_m":\[\([^]]*\)\].*/\1/' <<<"$scan" | tr ',' '\n' | wc -l)
+intens=$(sed 's/.*"intensities":\[\([^]]*\)\].*/\1/' <<<"$scan" | tr ',' '\n' | wc -l)
+[[ $ranges == 1081 && $intens == 1081 && "$scan" == *'"nintensities":1081,"intensities":[0,7,14,'* ]] \
+  || fail "dump of SCAN_A: $ranges ranges, $intens intensities, want 1081 each"
+grep -qx '{"channel":"FOREIGN","utime":[0-9]*,"type":null,"size":16,"fingerprint":"0x0123456789abcdef"}' "$work/first.jsonl" \
+  || fail "dump: the unknown payload is not shown as size and fingerprint"
+grep -qx '{"channel":"FOREIGN_SHORT","utime":[0-9]*,"type":null,"size":3,"fingerprint":null}' "$work/first.jsonl" \
+  || fail "dump: the 3-byte payload is not shown as size without fingerprint"
+[[ $("$BIN/ssm_logtool" dump "$work/first.lcm" --channel 'SCAN_.*' | wc -l) == 2020 ]] || fail "dump --channel"
+
+echo "== 3. replay at 10x: SCAN_A as SCAN_left, TRACKS as TRACKS_REPLAY, SCAN_B left out; split every 4 MB"
+start_logger second --exclude HEALTH --split-mb 4
 start=$(date +%s.%N)
-"$BIN/ssm_replay" "$work/first.lcm" --speed 10 --exclude HEALTH
+"$BIN/ssm_replay" "$work/first.lcm" --speed 10 --channels 'SCAN_.*|TRACKS|FOREIGN.*' --exclude SCAN_B \
+  --remap SCAN_A=SCAN_left --remap TRACKS=TRACKS_REPLAY
 end=$(date +%s.%N)
 stop_logger second
 awk -v s="$start" -v e="$end" 'BEGIN { d = e - s; printf "replay took %.2f s\n", d; exit !(d > 0.3 && d < 3.0) }' \
   || fail "a 5 s log at 10x must take about 0.5 s"
-"$BIN/ssm_logtool" digest "$work/first.lcm" >"$work/first.digest"
-"$BIN/ssm_logtool" digest "$work/second.lcm" >"$work/second.digest"
-cmp "$work/first.digest" "$work/second.digest" || fail "replayed payloads differ from the recorded ones"
-echo "replayed payloads identical: $(wc -l <"$work/second.digest") events"
+[[ ! -e "$work/second.lcm" ]] || fail "with --split-mb the base name must not be written"
+parts=("$work"/second.lcm.0*)
+((${#parts[@]} >= 3)) || fail "9.5 MB split every 4 MB should give 3 parts, got ${#parts[@]}"
+for p in "${parts[@]}"; do
+  [[ $(stat -c %s "$p") -le 4000000 ]] || fail "$p is larger than 4 MB"
+  echo "$(basename "$p"): $(events "$p") events"
+done
+"$BIN/ssm_logtool" digest "$work/first.lcm" --channels 'SCAN_.*|TRACKS|FOREIGN.*' --exclude SCAN_B \
+  | sed 's/^SCAN_A /SCAN_left /; s/^TRACKS /TRACKS_REPLAY /' >"$work/want.digest"
+for p in "${parts[@]}"; do "$BIN/ssm_logtool" digest "$p"; done >"$work/second.digest"
+[[ $(wc -l <"$work/want.digest") == 2022 ]] || fail "expected 2022 selected events"
+cmp "$work/want.digest" "$work/second.digest" || fail "replayed payloads differ from the recorded ones"
+echo "replayed payloads identical: $(wc -l <"$work/second.digest") events in ${#parts[@]} parts"
 
-echo "== 3. lcm-logplayer plays our file"
-start_logger third
+echo "== 4. time seek: replay --start 2 --end 3 equals ssm_logtool cut of the same range; --loop"
+"$BIN/ssm_logtool" cut "$work/first.lcm" --start 2 --end 3 -o "$work/cut.lcm"
+start_logger seek --exclude HEALTH
+"$BIN/ssm_replay" "$work/first.lcm" --start 2 --end 3 --speed 5
+stop_logger seek
+"$BIN/ssm_logtool" digest "$work/cut.lcm" >"$work/cut.digest"
+"$BIN/ssm_logtool" digest "$work/seek.lcm" >"$work/seek.digest"
+n=$(wc -l <"$work/cut.digest")
+((n > 1800 && n < 2200)) || fail "1 s of the mix should be about 1980 events, cut has $n"
+cmp "$work/cut.digest" "$work/seek.digest" || fail "replay --start/--end differs from cut"
+"$BIN/ssm_logtool" info "$work/cut.lcm" | awk '/^duration:/ {exit !($2 > 0.98 && $2 <= 1.0)}' || fail "cut is not 1 s long"
+first_utime=$(awk '/^start:/ {print $2}' "$work/first.info")
+cut_utime=$("$BIN/ssm_logtool" info "$work/cut.lcm" | awk '/^start:/ {print $2}')
+(( cut_utime >= first_utime + 2000000 && cut_utime < first_utime + 2010000 )) || fail "cut starts at the wrong time"
+[[ $("$BIN/ssm_logtool" dump "$work/first.lcm" --start 2 --end 3 | wc -l) == "$n" ]] || fail "dump --start/--end"
+
+start_logger loop --channels SSM_COMMAND
+timeout -s INT 1.5 "$BIN/ssm_replay" "$work/first.lcm" --channels SSM_COMMAND --start 0 --end 0.19 --loop || true
+stop_logger loop
+m=$("$BIN/ssm_logtool" dump "$work/first.lcm" --channel SSM_COMMAND --start 0 --end 0.19 | wc -l)
+((m >= 3 && m <= 5)) || fail "SSM_COMMAND at 20 Hz: $m events in the first 0.19 s"
+"$BIN/ssm_logtool" digest "$work/first.lcm" --channels SSM_COMMAND | head -n "$m" >"$work/pass.digest"
+"$BIN/ssm_logtool" digest "$work/loop.lcm" >"$work/loop.digest"
+n=$(wc -l <"$work/loop.digest")
+((n >= 3 * m)) || fail "--loop of a 0.19 s range for 1.5 s gave only $n events"
+for ((i = 0; i + m <= n; i += m)); do
+  sed -n "$((i + 1)),$((i + m))p" "$work/loop.digest" | cmp -s - "$work/pass.digest" || fail "--loop pass $((i / m)) differs"
+done
+echo "--loop: $n events, $((n / m)) whole passes of the same $m"
+
+echo "== 5. lcm-logplayer plays our file"
+start_logger third --exclude HEALTH
 lcm-logplayer --speed 10 "$work/first.lcm" >/dev/null
 stop_logger third
+"$BIN/ssm_logtool" digest "$work/first.lcm" >"$work/first.digest"
 "$BIN/ssm_logtool" digest "$work/third.lcm" >"$work/third.digest"
 cmp "$work/first.digest" "$work/third.digest" || fail "lcm-logplayer's replay differs from the recording"
 echo "lcm-logplayer replay identical: $(wc -l <"$work/third.digest") events"
+
+echo "== 6. cut-off file, garbage, overwrite"
+size=$(stat -c %s "$work/first.lcm")
+cp "$work/first.lcm" "$work/crashed.lcm"
+truncate -s $((size * 2 / 3 + 7)) "$work/crashed.lcm"
+"$BIN/ssm_logtool" info "$work/crashed.lcm" 2>"$work/crashed.err" >"$work/crashed.info" || fail "info of a cut-off log failed"
+grep -q "cut-off event" "$work/crashed.err" || fail "no warning about the cut-off tail"
+k=$(awk '/^events:/ {print $2}' "$work/crashed.info")
+((k > 5000 && k < 10002)) || fail "cut-off log holds $k events"
+"$BIN/ssm_logtool" digest "$work/crashed.lcm" 2>/dev/null >"$work/crashed.digest"
+head -n "$k" "$work/first.digest" | cmp -s - "$work/crashed.digest" || fail "cut-off log is not a prefix of the original"
+[[ $("$BIN/ssm_logtool" dump "$work/crashed.lcm" 2>/dev/null | wc -l) == "$k" ]] || fail "dump of the cut-off log"
+echo "cut at byte $((size * 2 / 3 + 7)) of $size: $k whole events read back"
+
+printf 'this is not an LCM event log at all\n' >"$work/garbage.lcm"
+rc=0; "$BIN/ssm_logtool" info "$work/garbage.lcm" 2>"$work/garbage.err" || rc=$?
+[[ $rc == 2 ]] && grep -q "not an LCM event log" "$work/garbage.err" || fail "garbage accepted (rc $rc): $(cat "$work/garbage.err")"
+rc=0; "$BIN/ssm_replay" "$work/garbage.lcm" 2>"$work/garbage.err" || rc=$?
+[[ $rc == 2 ]] && grep -q "not an LCM event log" "$work/garbage.err" || fail "ssm_replay took garbage (rc $rc)"
+
+sum=$(md5sum <"$work/first.lcm")
+for args in "-o $work/first.lcm" "-o $work/second.lcm --split-mb 4"; do
+  rc=0; "$BIN/ssm_logger" $args 2>"$work/overwrite.err" || rc=$?
+  [[ $rc != 0 ]] && grep -q "refusing to overwrite" "$work/overwrite.err" \
+    || fail "ssm_logger $args did not refuse (rc $rc): $(cat "$work/overwrite.err")"
+done
+[[ $(md5sum <"$work/first.lcm") == "$sum" ]] || fail "an existing log was modified"
+rc=0; "$BIN/ssm_logtool" cut "$work/first.lcm" --start 0 --end 1 -o "$work/cut.lcm" 2>/dev/null || rc=$?
+[[ $rc != 0 ]] || fail "cut overwrote its output"
+echo "existing files refused"
+
+awk -v s="$T0" -v e="$(date +%s.%N)" 'BEGIN { printf "total %.1f s\n", e - s }'
 echo PASS
