@@ -35,8 +35,8 @@ int main(int argc, char** argv) {
   dump->add_option("--lcm-path", lcm_paths, "Extra .lcm files or directories to decode (repeatable)");
   auto* cut = app.add_subcommand("cut", "Copy a time range into a new log");
   add_file(cut);
-  cut->add_option("--start", start_s, "From this time, seconds from the log's first event")->required();
-  cut->add_option("--end", end_s, "Up to this time, seconds from the log's first event")->required();
+  cut->add_option("--start", start_s, "From this time, seconds from the log's first event (default: 0)");
+  cut->add_option("--end", end_s, "Up to this time, seconds from the log's first event (default: the end)");
   cut->add_option("-o,--output", out, "New log file (never overwritten)")->required();
   cut->add_option("--channels", channel, "Only channels whose whole name matches this regex");
   cut->add_option("--exclude", exclude, "Not the channels whose whole name matches this regex");

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   common::CommonOptions common_opts;
   logger::ReplayOptions opts;
   std::string file;
-  bool fast = false;
+  bool fast = false, salvage = false;
   app.add_option("FILE", file, "LCM event log")->required()->check(CLI::ExistingFile);
   app.add_option("--speed", opts.speed, "Playback speed factor (2 = twice as fast; 0 = as fast as possible)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   app.add_option("--channels", opts.channels, "Play only channels whose whole name matches this regex");
   app.add_option("--exclude", opts.exclude, "Do not play channels whose whole name matches this regex");
   app.add_option("--remap", opts.remap, "Publish channel FROM as TO (FROM=TO, exact names; repeatable)");
+  app.add_flag("--salvage", salvage, "Play a corrupt log up to its first bad event instead of refusing it");
   app.add_flag("--loop", opts.loop, "Start over at the end (the selected range), until stopped");
   app.add_option("--health-hz", opts.health_rate_hz, "HEALTH publishing rate, 1-10 Hz")->capture_default_str()
       ->check(CLI::Range(1.0, 10.0));
@@ -43,7 +44,8 @@ int main(int argc, char** argv) {
   }
   common::SystemClock clock;
   try {
-    const logger::LogReader reader(file);
+    const logger::LogReader reader(file, logger::LogReader::Options{salvage});
+    if (!reader.corruption().empty()) spdlog::error("{} (playing the {} events before it)", reader.corruption(), reader.size());
     if (reader.truncated_tail_bytes())
       spdlog::warn("{}: last {} bytes are a cut-off event; playing the {} whole events", file,
                    reader.truncated_tail_bytes(), reader.size());

@@ -58,6 +58,9 @@ void Recorder::writer_loop() {
         written_.fetch_add(1, std::memory_order_relaxed);
         bytes_written_.store(writer_->bytes(), std::memory_order_relaxed);
         parts_.store(writer_->parts(), std::memory_order_relaxed);
+        if (!writer_->rotation_error().empty() && !rotation_failed_.exchange(true))
+          spdlog::error("{}; no more splitting, recording on into {}", writer_->rotation_error(),
+                        writer_->current_path().string());
       } catch (const WriteError& e) {
         write_errors_.fetch_add(1, std::memory_order_relaxed);
         if (Steady::now() - last_error_log > std::chrono::seconds(1)) {
@@ -107,6 +110,7 @@ RecorderStats Recorder::stats() const {
   s.queue_depth = queue_.depth();
   s.queue_high_water = queue_.high_water();
   s.parts = parts_.load();
+  s.rotation_failed = rotation_failed_.load();
   return s;
 }
 
@@ -127,6 +131,7 @@ void Recorder::poll() {
   health_.count("unknown_type", static_cast<double>(s.unknown_type - reported_.unknown_type));
   health_.set("bytes_written", static_cast<double>(s.bytes_written));
   health_.set("files", s.parts);
+  health_.set("rotation_failed", s.rotation_failed ? 1.0 : 0.0);
   const core::TimeUs now = clock_.now_us();
   if (last_publish_us_ != 0 && now > last_publish_us_)
     health_.set("write_mb_s", static_cast<double>(s.bytes_written - bytes_at_publish_) / core::us_to_s(now - last_publish_us_) * 1e-6);
@@ -135,6 +140,8 @@ void Recorder::poll() {
   reported_ = s;
   if (s.write_errors > 0)
     health_.set_level(ssm::health_t::LEVEL_ERROR, std::to_string(s.write_errors) + " write errors");
+  else if (s.rotation_failed)
+    health_.set_level(ssm::health_t::LEVEL_WARN, "split failed; recording on into " + current_file().string());
   else if (s.dropped > 0)
     health_.set_level(ssm::health_t::LEVEL_WARN, std::to_string(s.dropped) + " messages dropped (queue full)");
   else

@@ -103,6 +103,35 @@ TEST(Recorder, SplitsIntoParts) {
   EXPECT_EQ(LogReader(dir / "split.lcm.0001").size(), 3u);
 }
 
+TEST(Recorder, AFailedSplitKeepsRecordingAndIsReported) {
+  testing::TempDir dir;
+  testing::write_bytes(dir / "split.lcm.0002", {'x'});  // blocks the second part
+  lcm::LCM lcm("memq://");
+  common::ManualClock clock;
+  HealthSink health;
+  lcm.subscribe("HEALTH", &HealthSink::on, &health);
+  RecorderOptions opts;
+  opts.output = dir / "split.lcm";
+  opts.split_bytes = 30'000;
+  opts.exclude = "HEALTH";
+  Recorder rec(lcm, clock, opts);
+  for (int i = 0; i < 10; ++i) {
+    const auto scan = ssm::testing::make_scan(i, i, "A");
+    lcm.publish("SCAN_A", &scan);
+    while (lcm.handleTimeout(0) > 0) {}
+  }
+  rec.stop();
+  rec.poll();
+  while (lcm.handleTimeout(0) > 0) {}
+  EXPECT_TRUE(rec.stats().rotation_failed);
+  EXPECT_EQ(rec.stats().written, 10u);
+  EXPECT_EQ(LogReader(dir / "split.lcm.0001").size(), 10u);
+  EXPECT_EQ(testing::read_bytes(dir / "split.lcm.0002").size(), 1u);
+  ASSERT_EQ(health.got.size(), 1u);
+  EXPECT_EQ(health.got[0].level, ssm::health_t::LEVEL_WARN);
+  EXPECT_EQ(metric(health.got[0], "rotation_failed"), 1.0);
+}
+
 TEST(Recorder, RecordsButCountsShortAndUnknownPayloads) {
   testing::TempDir dir;
   lcm::LCM lcm("memq://");

@@ -41,6 +41,7 @@ struct RecorderStats {
   uint64_t unknown_type = 0;   // fingerprint of no lcmtypes/ type (still recorded)
   std::size_t queue_depth = 0, queue_high_water = 0;
   int parts = 0;
+  bool rotation_failed = false;  // --split-mb stopped: a next part could not be created
 };
 
 class Recorder {
@@ -77,6 +78,7 @@ class Recorder {
   std::atomic<uint64_t> received_{0}, filtered_{0}, written_{0}, write_errors_{0}, bytes_written_{0};
   std::atomic<uint64_t> decode_errors_{0}, unknown_type_{0};
   std::atomic<int> parts_{1};
+  std::atomic<bool> rotation_failed_{false};
   RecorderStats reported_;  // what HEALTH has counted so far (main thread)
   uint64_t bytes_at_publish_ = 0;  // for write_mb_s, over the last HEALTH interval
   core::TimeUs last_publish_us_ = 0;
