@@ -35,7 +35,7 @@ echo; echo "== ssm_logtool info"
 "$BIN/ssm_logtool" info "$out/demo.lcm"
 
 echo; echo "== ssm_logtool dump --channel 'ROBOT_STATE|SSM_COMMAND' (first 3 lines)"
-"$BIN/ssm_logtool" dump "$out/demo.lcm" --channel 'ROBOT_STATE|SSM_COMMAND' | head -n 3
+"$BIN/ssm_logtool" dump "$out/demo.lcm" --channel 'ROBOT_STATE|SSM_COMMAND' | head -n 3 || true  # head closes the pipe early
 
 echo; echo "== replay the scans from t=0.5 s to 1.5 s at 4x, SCAN_A renamed SCAN_left"
 "$BIN/ssm_logger" -o "$out/replayed.lcm" --channels 'SCAN_.*' 2>"$out/logger2.err" &
