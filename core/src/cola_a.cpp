@@ -372,7 +372,9 @@ std::variant<DecodedScan, ParseError> decode_scan(const ScanTelegram& t) {
   s.device_transmission_us = t.time_of_transmission_us;
   s.angle_min_rad = frame_angle_rad(dist->start_angle);
   s.angle_increment_rad = static_cast<double>(dist->step) * 1e-4 * std::numbers::pi / 180.0;
-  s.scan_time_s = 100.0 / static_cast<double>(t.scan_frequency);
+  // A scan frequency of 0 carries no period; 0 says "unknown" rather than inf.
+  s.scan_time_s = t.scan_frequency ? 100.0 / static_cast<double>(t.scan_frequency) : 0.0;
+  s.range_max_m = (65535.0 * dist->scale + dist->offset) * 1e-3;
   s.ranges_m.reserve(dist->values.size());
   for (const auto v : dist->values) {
     const double mm = static_cast<double>(v) * dist->scale + dist->offset;

@@ -132,7 +132,8 @@ struct DecodedScan {
   std::int64_t device_transmission_us = 0;
   double angle_min_rad = 0.0;               // frame angle of beam 0
   double angle_increment_rad = 0.0;
-  double scan_time_s = 0.0;                 // 1 / scan frequency
+  double scan_time_s = 0.0;                 // 1 / scan frequency (0 when the device sends 0)
+  double range_max_m = 0.0;                 // largest encodable range: (65535 x scale + offset) mm
   std::vector<float> ranges_m;              // 0 = no echo
   std::vector<float> intensities;           // from RSSI1, empty when absent
 };

@@ -1,0 +1,87 @@
+#pragma once
+// scanner_driver's app: keeps a CoLa-A stream from one scanner alive and
+// publishes every whole, valid scan as laser_scan_t (SPEC section 4).
+//
+// Loop turn: connect when due (exponential backoff after failures), read what
+// arrived, feed it to core::cola::ScanStream, stamp each scan on the host
+// clock through ClockOffsetEstimator, publish, and keep HEALTH current. A
+// stream that goes silent for stream_timeout_s is treated as lost.
+#include <lcm/lcm-cpp.hpp>
+
+#include <string>
+
+#include "ssm/common/clock.hpp"
+#include "ssm/common/health.hpp"
+#include "ssm/core/backoff.hpp"
+#include "ssm/core/clock_offset.hpp"
+#include "ssm/core/cola_stream.hpp"
+#include "ssm/core/device_clock.hpp"
+#include "tcp_client.hpp"
+
+namespace ssm::scanner_driver {
+
+struct DriverOptions {
+  std::string id;           // scanner id as in the cell config
+  std::string host;
+  int port = 0;
+  std::string channel;      // empty: SCAN_<id>
+  // Not on the command line (SPEC fixes it); documented in README.md.
+  double health_rate_hz = 5.0;
+  int connect_timeout_ms = 500;
+  double backoff_initial_s = 0.1;
+  double backoff_max_s = 2.0;
+  double stream_timeout_s = 1.0;  // connected but no bytes this long: reconnect
+  int poll_ms = 50;               // longest wait per loop turn
+  double max_drift_ppm = 100.0;   // clock offset estimate may rise this fast
+
+  std::string scan_channel() const { return channel.empty() ? "SCAN_" + id : channel; }
+};
+
+class DriverApp {
+ public:
+  DriverApp(lcm::LCM& lcm, const common::Clock& clock, DriverOptions options);
+
+  // One loop turn: waits at most poll_ms.
+  void run_once();
+  // Sends "sEN LMDscandata 0" when connected (polite stop); then closes.
+  void stop();
+
+  bool connected() const { return client_.open(); }
+  std::uint64_t scans_published() const { return published_; }
+  std::uint64_t malformed() const { return stream_.counters().malformed; }
+  std::uint64_t reconnects() const { return reconnects_; }
+  const core::ClockOffsetEstimator& clock_offset() const { return offset_; }
+
+ private:
+  void try_connect(core::TimeUs now_us);
+  void lose_connection(core::TimeUs now_us, const std::string& why);
+  void handle_bytes(const std::string& bytes, core::TimeUs arrival_us);
+  void publish_scan(const core::cola::DecodedScan& scan, core::TimeUs arrival_us);
+  void update_health(core::TimeUs now_us);
+
+  lcm::LCM& lcm_;
+  const common::Clock& clock_;
+  DriverOptions opt_;
+  std::string scan_channel_;
+  TcpClient client_;
+  core::cola::ScanStream stream_;
+  core::ClockOffsetEstimator offset_;
+  core::DeviceClockUnwrapper unwrap_;
+  core::Backoff backoff_;
+  common::HealthReporter health_;
+
+  core::TimeUs next_attempt_us_ = 0;
+  core::TimeUs last_bytes_us_ = 0;    // host time bytes last arrived
+  core::TimeUs last_scan_us_ = 0;     // host arrival of the last published scan
+  core::TimeUs disconnected_since_us_ = 0;
+  std::string last_error_;
+  bool ever_connected_ = false;
+  bool have_seq_ = false;
+  std::uint32_t last_seq_ = 0;
+  double period_s_ = 0.04;            // from the telegrams' scan frequency
+  std::uint64_t published_ = 0, reconnects_ = 0;
+  std::uint64_t malformed_reported_ = 0, malformed_at_last_publish_ = 0;
+  double last_gap_s_ = 0.0, max_gap_s_ = 0.0;
+};
+
+}  // namespace ssm::scanner_driver

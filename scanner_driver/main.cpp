@@ -1,0 +1,42 @@
+// scanner_driver: one SICK CoLa-A scanner -> laser_scan_t on SCAN_<id>
+// (SPEC section 4). See scanner_driver/README.md.
+#include <lcm/lcm-cpp.hpp>
+#include <spdlog/spdlog.h>
+
+#include "driver_app.hpp"
+#include "ssm/common/process.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"scanner_driver: streams scans from a SICK CoLa-A (ASCII) scanner over TCP and publishes them as "
+               "laser_scan_t on LCM"};
+  ssm::common::CommonOptions common;
+  ssm::scanner_driver::DriverOptions opts;
+  app.add_option("--id", opts.id, "scanner id, exactly as in the cell config (e.g. left)")->required();
+  app.add_option("--host", opts.host, "scanner host name or address")->required();
+  app.add_option("--port", opts.port, "scanner CoLa-A TCP port (SICK default 2111)")
+      ->required()
+      ->check(CLI::Range(1, 65535));
+  app.add_option("--channel", opts.channel, "LCM channel for the scans (default SCAN_<ID>)");
+  ssm::common::add_common_options(app, common);
+  CLI11_PARSE(app, argc, argv);
+  if (opts.id.empty()) {
+    std::fprintf(stderr, "--id: must not be empty\n");
+    return 2;
+  }
+  ssm::common::setup_logging("scanner_driver", common.log_level);
+  ssm::common::install_signal_handlers();
+
+  lcm::LCM lcm(ssm::common::resolve_lcm_url(common.lcm_url));
+  if (!lcm.good()) {
+    spdlog::error("cannot open LCM");
+    return 1;
+  }
+  ssm::common::SystemClock clock;
+  ssm::scanner_driver::DriverApp driver(lcm, clock, opts);
+  spdlog::info("scanner '{}': {}:{} -> {}", opts.id, opts.host, opts.port, opts.scan_channel());
+  while (!ssm::common::shutdown_requested()) driver.run_once();
+  driver.stop();
+  spdlog::info("scanner '{}': stopped after {} scans, {} malformed telegrams, {} reconnects", opts.id,
+               driver.scans_published(), driver.malformed(), driver.reconnects());
+  return 0;
+}
