@@ -1,0 +1,179 @@
+#include "driver_app.hpp"
+
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "ssm/common/clock.hpp"
+#include "ssm/core/cola_a.hpp"
+
+namespace ssm::scanner_driver {
+namespace {
+
+namespace cola = core::cola;
+
+// A one-client scanner on an ephemeral loopback port, driven from the test thread.
+class TestScanner {
+ public:
+  TestScanner() {
+    listen_fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = 0;
+    EXPECT_EQ(::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+    EXPECT_EQ(::listen(listen_fd_, 1), 0);
+    socklen_t len = sizeof a;
+    ::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&a), &len);
+    port_ = ntohs(a.sin_port);
+  }
+  ~TestScanner() {
+    if (client_fd_ >= 0) ::close(client_fd_);
+    ::close(listen_fd_);
+  }
+  int port() const { return port_; }
+  // Accepts the driver's connection (it connects in run_once; the backlog holds it).
+  std::string accept_and_read_request() {
+    client_fd_ = ::accept(listen_fd_, nullptr, nullptr);
+    char buf[256];
+    const ssize_t n = ::recv(client_fd_, buf, sizeof buf, 0);
+    return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string{};
+  }
+  void send(const std::string& bytes) { ASSERT_EQ(::send(client_fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL), static_cast<ssize_t>(bytes.size())); }
+  void drop_client() {
+    ::close(client_fd_);
+    client_fd_ = -1;
+  }
+
+ private:
+  int listen_fd_ = -1, client_fd_ = -1, port_ = 0;
+};
+
+// A 1081-beam scan k: ranges 1000 + k mm, measured at device time scan_us, sent at tx_us.
+std::string telegram(std::uint32_t k, std::uint32_t scan_us, std::uint32_t tx_us) {
+  cola::ScanTelegram t;
+  t.telegram_counter = t.scan_counter = k;
+  t.time_since_startup_us = scan_us;
+  t.time_of_transmission_us = tx_us;
+  t.scan_frequency = 2500;
+  cola::Channel d{"DIST1", 1.0f, 0.0f, -450000, 2500, std::vector<std::uint32_t>(1081, 1000 + k)};
+  t.channels16.push_back(d);
+  return cola::format_telegram(t);
+}
+
+struct Received {
+  std::vector<ssm::laser_scan_t> scans;
+  std::vector<ssm::health_t> health;
+  void on_scan(const lcm::ReceiveBuffer*, const std::string&, const ssm::laser_scan_t* m) { scans.push_back(*m); }
+  void on_health(const lcm::ReceiveBuffer*, const std::string&, const ssm::health_t* m) { health.push_back(*m); }
+};
+
+class DriverAppTest : public ::testing::Test {
+ protected:
+  DriverAppTest() : lcm_("memq://") {
+    lcm_.subscribe("SCAN_t", &Received::on_scan, &rx_);
+    lcm_.subscribe("HEALTH", &Received::on_health, &rx_);
+  }
+  DriverOptions options() {
+    DriverOptions o;
+    o.id = "t";
+    o.host = "127.0.0.1";
+    o.port = scanner_.port();
+    o.poll_ms = 20;
+    return o;
+  }
+  void pump(DriverApp& app, int turns) {
+    for (int i = 0; i < turns; ++i) {
+      app.run_once();
+      while (lcm_.handleTimeout(0) > 0) {
+      }
+    }
+  }
+  static double metric(const ssm::health_t& h, const std::string& name) {
+    for (int i = 0; i < h.nmetrics; ++i)
+      if (h.metric_names[i] == name) return h.metric_values[i];
+    return -1.0;
+  }
+
+  lcm::LCM lcm_;
+  Received rx_;
+  TestScanner scanner_;
+  common::ManualClock clock_{1'700'000'000'000'000};
+};
+
+TEST_F(DriverAppTest, StampsScansWithTheMinimumOffsetAndSplitsNothing) {
+  DriverApp app(lcm_, clock_, options());
+  const core::TimeUs host0 = clock_.now_us();
+  app.run_once();  // connects and sends the request
+  ASSERT_TRUE(app.connected());
+  EXPECT_EQ(scanner_.accept_and_read_request(), cola::frame("sEN LMDscandata 1"));
+  scanner_.send(cola::frame("sEA LMDscandata 1"));
+  // Transport delays (arrival - transmission) 5, 2, 9, 3 ms: the estimate is
+  // the running minimum, allowed to rise by 100 ppm of device time (4 us per
+  // 40 ms scan): offsets 5000, 2000, 2004, 2008 us.
+  const std::vector<core::DurationUs> delays{5000, 2000, 9000, 3000};
+  const std::vector<core::DurationUs> offsets{5000, 2000, 2004, 2008};
+  for (std::uint32_t k = 0; k < delays.size(); ++k) {
+    const std::uint32_t scan_us = 1'000'000 + 40'000 * k, tx_us = scan_us + 200'000;
+    clock_.set_us(host0 + tx_us + delays[k]);
+    const std::string t = telegram(k, scan_us, tx_us);
+    scanner_.send(t.substr(0, 1000));  // split across reads
+    pump(app, 2);
+    EXPECT_EQ(rx_.scans.size(), k) << "a partial telegram was published";
+    scanner_.send(t.substr(1000));
+    pump(app, 3);
+    ASSERT_EQ(rx_.scans.size(), k + 1);
+    const auto& m = rx_.scans.back();
+    EXPECT_EQ(m.utime, host0 + scan_us + offsets[k]) << "scan " << k;
+    EXPECT_EQ(m.device_utime, scan_us);
+    EXPECT_EQ(m.seq, static_cast<int32_t>(k));
+    EXPECT_EQ(m.scanner_id, "t");
+    ASSERT_EQ(m.nranges, 1081);
+    EXPECT_FLOAT_EQ(m.ranges_m[540], (1000.0f + static_cast<float>(k)) / 1000.0f);
+    EXPECT_NEAR(m.angle_min_rad, -135.0 * M_PI / 180.0, 1e-12);
+    EXPECT_NEAR(m.angle_increment_rad, 0.25 * M_PI / 180.0, 1e-12);
+    EXPECT_DOUBLE_EQ(m.scan_time_s, 0.04);
+  }
+  EXPECT_EQ(app.clock_offset().offset_us(), host0 + 2008);
+  EXPECT_EQ(app.malformed(), 0u);
+}
+
+TEST_F(DriverAppTest, MalformedTelegramsAreCountedAndTheConnectionLossReported) {
+  DriverApp app(lcm_, clock_, options());
+  app.run_once();
+  scanner_.accept_and_read_request();
+  std::string bad = telegram(1, 1000, 2000);
+  bad.replace(bad.find("DIST1"), 5, "DIST1 ZZ");  // non-hex scale
+  scanner_.send(telegram(0, 0, 1000) + bad + "junk" + telegram(2, 80000, 81000));
+  pump(app, 3);
+  ASSERT_EQ(rx_.scans.size(), 2u);
+  EXPECT_EQ(rx_.scans[1].seq, 2);
+  EXPECT_EQ(app.malformed(), 1u);
+
+  scanner_.drop_client();
+  clock_.advance_us(100'000);
+  pump(app, 3);
+  EXPECT_FALSE(app.connected());
+  ASSERT_FALSE(rx_.health.empty());
+  const auto& h = rx_.health.back();
+  EXPECT_EQ(h.level, ssm::health_t::LEVEL_ERROR);
+  EXPECT_EQ(metric(h, "connected"), 0.0);
+  EXPECT_EQ(metric(h, "disconnects"), 1.0);
+  EXPECT_EQ(metric(h, "malformed_telegrams"), 1.0);
+  EXPECT_NE(h.status_text.find("disconnected"), std::string::npos) << h.status_text;
+
+  // The first retry is due 0.1 s after the loss; the listener is still there.
+  clock_.advance_us(150'000);
+  pump(app, 1);
+  EXPECT_TRUE(app.connected());
+  EXPECT_EQ(app.reconnects(), 1u);
+}
+
+}  // namespace
+}  // namespace ssm::scanner_driver
