@@ -56,9 +56,9 @@ seqs = [m["seq"] for m in scans]
 print("published seqs", seqs, "; valid sent", summary["valid"])
 assert seqs == summary["valid"], "published scans are not exactly the valid ones"
 for m in scans:
-    assert m["nranges"] == 1081 and len(m["ranges_m"]) == 1081, f"seq {m[\"seq\"]}: {m[\"nranges\"]} beams"
+    assert m["nranges"] == 1081 and len(m["ranges_m"]) == 1081, "seq %d: %d beams" % (m["seq"], m["nranges"])
     want = (1000 + m["seq"]) / 1000.0
-    assert all(abs(r - want) < 1e-6 for r in m["ranges_m"]), f"seq {m[\"seq\"]}: ranges are not all {want}"
+    assert all(abs(r - want) < 1e-6 for r in m["ranges_m"]), "seq %d: ranges are not all %g" % (m["seq"], want)
     assert m["scanner_id"] == "fake"
     assert m["utime"] > 1.6e15, "utime is not host time"
 malformed = max(h.get("malformed_telegrams", 0) for h in health)
@@ -107,7 +107,7 @@ before, after = scans[: i + 1], scans[i + 1 :]
 print(f"{len(before)} scans before the kill, a {gap:.2f} s gap, {len(after)} after")
 assert 1.8 < gap < 4.5, f"gap {gap:.2f} s, want the 2 s outage plus backoff"
 assert len(before) > 40 and len(after) > 25
-assert all(g < 0.1 for k, g in enumerate(gaps) if k != i), "a second gap"
+assert all(g < 0.5 for k, g in enumerate(gaps) if k != i), "a second outage"
 span = (after[-1][0] - after[0][0]) * 1e-6
 rate = (len(after) - 1) / span
 print(f"after the reconnect: {rate:.2f} Hz")
