@@ -12,6 +12,7 @@
 
 #include "ssm/common/clock.hpp"
 #include "ssm/core/cola_a.hpp"
+#include "ssm/laser_scan_t.hpp"
 
 namespace ssm::scanner_driver {
 namespace {
