@@ -116,9 +116,12 @@ for sid, evs in scans.items():
               f"hit beams centred at {math.degrees(centre):.3f} deg")
         if abs(med - expected) > SIGMA:
             fail(f"{sid}: leg {leg}: median {med:.4f} m, want {expected:.4f} +- {SIGMA}")
-        # 3 sigma holds 99.73 %; allow 1 % (plus dropouts, which read 0).
-        if len(outside) > 0.01 * len(echoes) or len(echoes) < 0.97 * len(got):
+        # 3 sigma holds 99.73 % (0.5 expected beyond it in ~170 scans): allow
+        # max(3, 1 %), none beyond 5 sigma, and few dropouts (they read 0).
+        if len(outside) > max(3, 0.01 * len(echoes)) or len(echoes) < 0.97 * len(got):
             fail(f"{sid}: leg {leg}: {len(outside)} of {len(echoes)} echoes beyond 3 sigma")
+        if any(abs(r - expected) > 5 * SIGMA for r in echoes):
+            fail(f"{sid}: leg {leg}: an echo beyond 5 sigma")
         if not abs(centre - bearing) <= STEP:
             fail(f"{sid}: leg {leg}: hit beams centred at {math.degrees(centre):.3f} deg, want {math.degrees(bearing):.3f}")
 
@@ -134,7 +137,11 @@ for sid in scans:
     print(f"{sid}: last HEALTH: " + ", ".join(f"{k}={v:g}" for k, v in sorted(last.items())))
     if last.get("connected") != 1 or last.get("malformed_telegrams") != 0 or last.get("reconnects") != 0:
         fail(f"{sid}: HEALTH says connected={last.get('connected')} malformed={last.get('malformed_telegrams')}")
-    if abs(last.get("scans_published_rate_hz", 0) - RATE_HZ) > 3:
-        fail(f"{sid}: HEALTH scan rate {last.get('scans_published_rate_hz')}")
+    # One HEALTH period (0.2 s) holds 4-6 scans; the mean over the run is 25 Hz.
+    rates = [h["scans_published_rate_hz"] for h in hs[5:-1] if "scans_published_rate_hz" in h]
+    mean_rate = sum(rates) / max(1, len(rates))
+    print(f"{sid}: HEALTH scans_published_rate_hz mean {mean_rate:.2f} over {len(rates)} reports")
+    if abs(mean_rate - RATE_HZ) > 1.0:
+        fail(f"{sid}: HEALTH scan rate {mean_rate:.2f} Hz")
 
 sys.exit(1 if errors else 0)

@@ -117,12 +117,14 @@ assert after[0][1]["device_utime"] < before[-1][1]["device_utime"], "the restart
 du = (after[0][1]["utime"] - before[-1][1]["utime"]) * 1e-6
 assert abs(du - gap) < 0.1, f"utime jumped {du:.2f} s over a {gap:.2f} s gap"
 t_kill, t_back = before[-1][0], after[0][0]
-down = [h for h in health if t_kill < h[0] < t_back]
-assert down, "no HEALTH during the outage"
-assert all(h[3]["connected"] == 0 and h[1] == 2 for h in down[1:]), "HEALTH does not show the outage"
+# Between the loss and the reconnect (which precedes the first scan by < 0.1 s).
+down = [h for h in health if t_kill + 0.05e6 < h[0] < t_back - 0.1e6]
+assert len(down) >= 5, "too few HEALTH reports during the outage"
+assert all(h[3]["connected"] == 0 and h[1] == 2 for h in down), "HEALTH does not show the outage"
 print("during the outage:", down[-1][2])
 up = [h for h in health if h[0] > t_back + 0.3e6]
-assert up and up[-1][3]["connected"] == 1 and up[-1][1] == 0, "not healthy after the reconnect"
+assert up and up[-1][3]["connected"] == 1, "not connected after the reconnect"
+assert sum(h[1] == 0 for h in up) >= 0.8 * len(up), "not healthy after the reconnect"
 last = up[-1][3]
 print("after:", up[-1][2], "; reconnects", last["reconnects"], "; last_gap_s", round(last["last_gap_s"], 3),
       "; connect_failures", last["connect_failures"])
