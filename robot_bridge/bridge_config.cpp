@@ -26,6 +26,44 @@ void load_model(const config::Reader& r, const std::filesystem::path& model_file
 
 }  // namespace
 
+std::optional<std::filesystem::path> robot_model_of_cell(const std::filesystem::path& cell_file, std::string& error) {
+  config::Errors errors;
+  const auto root = config::load_yaml_file(cell_file, errors);
+  if (!root) {
+    error = "cannot load cell file '" + cell_file.string() + "'" +
+            (errors.empty() ? "" : ": " + errors.problems().front().what);
+    return std::nullopt;
+  }
+  const YAML::Node robot = (*root)["robot"];
+  const YAML::Node model = robot && robot.IsMap() ? robot["model"] : YAML::Node();
+  if (!model || !model.IsScalar() || model.as<std::string>().empty()) {
+    error = "cell file '" + cell_file.string() + "' has no robot.model";
+    return std::nullopt;
+  }
+  return config::resolve_path(cell_file, model.as<std::string>());
+}
+
+void override_robot_model(BridgeConfig& cfg, const std::filesystem::path& cell_file) {
+  config::Errors errors;
+  std::string error;
+  const auto model_file = robot_model_of_cell(cell_file, error);
+  if (!model_file) {
+    errors.add("--cell", error);
+    throw config::ConfigError(cell_file.string(), std::move(errors));
+  }
+  try {
+    cfg.model = core::load_robot_model(*model_file);
+  } catch (const config::ConfigError& e) {
+    for (const auto& p : e.errors().problems())
+      errors.add("--cell", "robot model '" + model_file->string() + "': " + (p.key.empty() ? "" : p.key + ": ") + p.what);
+    throw config::ConfigError(cell_file.string(), std::move(errors));
+  }
+  const bool default_instance = cfg.instance == cfg.default_instance;
+  cfg.robot_model_file = *model_file;
+  cfg.default_instance = cfg.model.name.empty() ? "robot" : cfg.model.name;
+  if (default_instance) cfg.instance = cfg.default_instance;
+}
+
 BridgeConfig read_bridge_config(const YAML::Node& root, const std::filesystem::path& file,
                                 config::Errors& errors) {
   BridgeConfig cfg;
@@ -55,20 +93,9 @@ BridgeConfig read_bridge_config(const YAML::Node& root, const std::filesystem::p
     load_model(r, config::resolve_path(file, r.text("robot_model")), cfg);
   } else {
     const auto cell_file = config::resolve_path(file, r.text("cell"));
-    config::Errors cell_errors;
-    const auto cell_root = config::load_yaml_file(cell_file, cell_errors);
-    if (!cell_root) {
-      r.problem("cell", "cannot load cell file '" + cell_file.string() + "'" +
-                            (cell_errors.empty() ? "" : ": " + cell_errors.problems().front().what));
-    } else {
-      const config::Reader cell_top(*cell_root, "", cell_errors);
-      const config::Reader robot = cell_top.child("robot");
-      const std::string model = robot.valid() ? robot.text("model") : "";
-      if (!cell_errors.empty())
-        r.problem("cell", "cell file '" + cell_file.string() + "' has no robot.model");
-      else
-        load_model(r, config::resolve_path(cell_file, model), cfg);
-    }
+    std::string error;
+    if (const auto model_file = robot_model_of_cell(cell_file, error)) load_model(r, *model_file, cfg);
+    else r.problem("cell", error);
   }
 
   const std::string key_file = r.text("key_file");
@@ -121,7 +148,8 @@ BridgeConfig read_bridge_config(const YAML::Node& root, const std::filesystem::p
   }
   cfg.health_rate_hz = r.number_or("health_rate_hz", 2.0);
   r.require_range("health_rate_hz", cfg.health_rate_hz, 1.0, 10.0);
-  cfg.instance = r.text_or("instance", cfg.model.name.empty() ? "robot" : cfg.model.name);
+  cfg.default_instance = cfg.model.name.empty() ? "robot" : cfg.model.name;
+  cfg.instance = r.text_or("instance", cfg.default_instance);
   return cfg;
 }
 

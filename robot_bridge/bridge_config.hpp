@@ -9,6 +9,7 @@
 //     monitor_sender: ssm_monitor
 //     ... optional timing keys with the defaults below
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "ssm/core/command_auth.hpp"
@@ -47,12 +48,22 @@ struct BridgeConfig {
   core::DurationUs reconnect_max_us = 2'000'000;
   double health_rate_hz = 2.0;
   std::string instance;  // HEALTH instance; default the robot model's name
+  std::string default_instance;  // what instance defaults to (the model's name)
 };
 
 // Reads the `robot_bridge` mapping of `root`; relative paths resolve against
 // `file`. Every problem goes into `errors`.
 BridgeConfig read_bridge_config(const YAML::Node& root, const std::filesystem::path& file,
                                 config::Errors& errors);
+
+// The robot model file named by a cell config's or scenario's `robot.model`,
+// resolved next to that file (then in the cwd). Nothing, with `error`, when
+// the file cannot be read or has no robot.model.
+std::optional<std::filesystem::path> robot_model_of_cell(const std::filesystem::path& cell_file, std::string& error);
+
+// --cell FILE: replaces cfg's robot model by the one FILE names. Throws
+// config::ConfigError naming the file and the problem.
+void override_robot_model(BridgeConfig& cfg, const std::filesystem::path& cell_file);
 
 // Loads and validates a file; throws config::ConfigError listing every problem.
 BridgeConfig load_bridge_config(const std::filesystem::path& file);

@@ -1,4 +1,4 @@
-// robot_bridge --config FILE [--lcm-url URL]: the robot controller's line
+// robot_bridge --config FILE [--cell FILE] [--lcm-url URL]: the robot controller's line
 // protocol (PROTOCOL.md) <-> LCM. See README.md.
 #include <spdlog/spdlog.h>
 
@@ -12,6 +12,10 @@ int main(int argc, char** argv) {
   std::string config_file;
   app.add_option("--config", config_file, "robot_bridge YAML configuration (schema in robot_bridge/README.md)")
       ->required();
+  std::string cell_file;
+  app.add_option("--cell", cell_file,
+                 "cell config or scenario file: use its robot.model (resolved next to that file) instead of the "
+                 "config's robot model");
   ssm::common::CommonOptions opts;
   ssm::common::add_common_options(app, opts);
   CLI11_PARSE(app, argc, argv);
@@ -20,6 +24,7 @@ int main(int argc, char** argv) {
   ssm::robot_bridge::BridgeConfig config;
   try {
     config = ssm::robot_bridge::load_bridge_config(config_file);
+    if (!cell_file.empty()) ssm::robot_bridge::override_robot_model(config, cell_file);
   } catch (const std::exception& e) {
     spdlog::critical("{}", e.what());
     return 2;
