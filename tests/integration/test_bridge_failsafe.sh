@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# robot_bridge fail-safe against the simulated controller (real TCP and LCM
+# inside the test's network namespace): ssm_sim (test_standing, no humans) +
+# robot_bridge + ssm_logger; robot_bridge_sendcmd plays the monitor.
+#  (b) the monitor falls silent -> the bridge sends STOP after its 100 ms
+#      timeout; the TCP comes to rest after timeout + reaction + v/a
+#      (distance and time within 10%), stopped by the bridge, not by the
+#      controller's own 0.2 s watchdog (the bridge keeps heart-beating);
+#  (c) an unsigned RESUME claiming to be the monitor is ignored and reported
+#      in HEALTH; the robot stays stopped. A signed one then moves it again.
+set -euo pipefail
+source "$(dirname "$0")/bridge_common.sh"
+reaction=$(scenario_number reaction_s)
+decel=$(scenario_number decel_m_s2)
+timeout_s=0.1   # command_timeout_s of config/robot_bridge/sim.yaml
+
+echo "== start the cell, play the monitor for 3 s, then fall silent"
+start_cell
+monitor_stream 3
+wait "$monitor_pid" || fail "the monitor stream failed"
+silent_us=$(last_utime "$work/monitor.out")
+sleep 1.0
+
+echo "== unsigned RESUME as ssm_monitor, 10 Hz for 1 s"
+"$BIN/robot_bridge_sendcmd" --op resume --sender ssm_monitor --rate-hz 10 --duration-s 1 \
+  >"$work/unsigned.out" 2>"$work/unsigned.err"
+unsigned_end_us=$(last_utime "$work/unsigned.out")
+sleep 0.5
+check_end_us=$(( unsigned_end_us + 400000 ))
+
+echo "== signed RESUME: it moves again"
+monitor_stream 1
+wait "$monitor_pid" || fail "the monitor stream failed"
+sleep 0.3
+stop_cell
+
+check() { python3 "$SRC/tests/integration/bridge_check.py" "$work/run.jsonl" "$@"; }
+check silence "$silent_us" "$reaction" "$decel" "$timeout_s" || fail "monitor silence"
+check stays_stopped $((silent_us + 500000)) "$check_end_us" || fail "unsigned RESUME moved the robot"
+check moving $((check_end_us + 200000)) $((check_end_us + 1000000)) || fail "signed RESUME"
+check health watchdog_trips 1 || fail "HEALTH watchdog_trips"
+check health rejected_unsigned 5 || fail "HEALTH rejected_unsigned"
+check health_max robot_watchdog_stops 0 ssm_sim || fail "the controller's own watchdog stopped the robot, not the bridge"
+echo PASS
