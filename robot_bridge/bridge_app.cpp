@@ -117,6 +117,16 @@ void BridgeApp::tick() {
         if (o.seq == command_seq_) resend = true;  // the command in force may not have arrived
       }
       if (resend) health_.count("command_resends");
+      // A gap of 3 heartbeat periods (this loop stalled) may have tripped the
+      // controller's watchdog (0.2 s = 4 periods by default), after which it
+      // waits for a new SLOW or RESUME: send the command in force again.
+      if (now - last_sent_us_ > 3 * cfg_.heartbeat_period_us) {
+        health_.count("stall_resends");
+        if (log_allowed("stall", now))
+          spdlog::warn("no line sent to the controller for {} ms: re-sending the command in force",
+                       (now - last_sent_us_) / 1000);
+        resend = true;
+      }
       update_command(now, resend);
       if (link_ != Link::kWaiting && now >= next_heartbeat_us_) {
         send_line(rl::BridgeOp::kHeartbeat, 0.0, now);
@@ -399,6 +409,7 @@ bool BridgeApp::send_line(rl::BridgeOp op, double limit_m_s, TimeUs now) {
     return false;
   }
   acks_.sent(line.seq, op, now);
+  last_sent_us_ = now;
   health_.count("lines_sent");
   if (op != rl::BridgeOp::kHeartbeat) spdlog::debug("sent {}", rl::format(line).substr(0, 40));
   return true;

@@ -80,6 +80,7 @@ class BridgeApp {
   TimeUs connect_started_us_ = 0;
   TimeUs last_rx_us_ = 0;
   TimeUs next_heartbeat_us_ = 0;
+  TimeUs last_sent_us_ = 0;               // last line sent on this connection
   std::int64_t seq_ = 0;                  // last bridge line seq on this connection
   std::int64_t command_seq_ = -1;         // seq of the last command line
   std::int64_t last_ack_seq_ = -1;
