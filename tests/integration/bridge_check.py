@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Checks of tests/integration/test_bridge_*.sh on a log dumped by
 `ssm_logtool dump` (one JSON object per event). Each check prints what it
-measured and exits non-zero with the reason when it fails.
+measured and exits non-zero with the reason when it fails. Several checks
+may be given at once, separated by "," tokens.
 
   bridge_check.py LOG.jsonl circles
   bridge_check.py LOG.jsonl stop       T_US REACTION_S DECEL_M_S2   (STOP at T_US)
@@ -91,8 +92,18 @@ def check_stop(truth, t_us, reaction, decel, delay_s=0.0, what="STOP"):
 
 
 def main():
-    path, check, args = sys.argv[1], sys.argv[2], sys.argv[3:]
-    truth, circles, health = load(path)
+    # Several checks in one run (python starts slowly on a loaded machine),
+    # separated by "," tokens; the first failure ends the run.
+    path, rest = sys.argv[1], sys.argv[2:]
+    data = load(path)
+    while rest:
+        n = rest.index(",") if "," in rest else len(rest)
+        run_check(data, rest[0], rest[1:n])
+        rest = rest[n + 1:]
+
+
+def run_check(data, check, args):
+    truth, circles, health = data
     if check == "circles":
         worst, n = 0.0, 0
         for m in circles:

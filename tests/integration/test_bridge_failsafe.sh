@@ -34,11 +34,15 @@ wait "$monitor_pid" || fail "the monitor stream failed"
 sleep 0.3
 stop_cell
 
-check() { python3 "$SRC/tests/integration/bridge_check.py" "$work/run.jsonl" "$@"; }
-check silence "$silent_us" "$reaction" "$decel" "$timeout_s" || fail "monitor silence"
-check stays_stopped $((silent_us + 500000)) "$check_end_us" || fail "unsigned RESUME moved the robot"
-check moving $((check_end_us + 200000)) $((check_end_us + 1000000)) || fail "signed RESUME"
-check health watchdog_trips 1 || fail "HEALTH watchdog_trips"
-check health rejected_unsigned 5 || fail "HEALTH rejected_unsigned"
-check health_max robot_watchdog_stops 0 ssm_sim || fail "the controller's own watchdog stopped the robot, not the bridge"
+# silence: the TCP keeps its speed through the bridge's timeout and the
+# controller's reaction time, then brakes. stays_stopped: while the unsigned
+# RESUMEs come. health_max: the controller's own watchdog never fired.
+python3 "$SRC/tests/integration/bridge_check.py" "$work/run.jsonl" \
+  silence "$silent_us" "$reaction" "$decel" "$timeout_s" , \
+  stays_stopped $((silent_us + 500000)) "$check_end_us" , \
+  moving $((check_end_us + 200000)) $((check_end_us + 1000000)) , \
+  health watchdog_trips 1 , \
+  health rejected_unsigned 5 , \
+  health_max robot_watchdog_stops 0 ssm_sim \
+  || fail "see above"
 echo PASS

@@ -27,11 +27,11 @@ wait "$monitor_pid" || fail "the monitor stream failed"
 sleep 0.5
 stop_cell
 
-python3 "$SRC/tests/integration/bridge_check.py" "$work/run.jsonl" circles || fail "ROBOT_CIRCLES vs GROUND_TRUTH"
-python3 "$SRC/tests/integration/bridge_check.py" "$work/run.jsonl" stop "$stop_us" "$reaction" "$decel" \
-  || fail "STOP timing"
-python3 "$SRC/tests/integration/bridge_check.py" "$work/run.jsonl" moving $((stop_us + 1200000)) $((stop_us + 1500000)) \
-  || fail "the robot should move again once the operator's STOP expired"
-python3 "$SRC/tests/integration/bridge_check.py" "$work/run.jsonl" health commands_restriction 1 || fail "HEALTH"
-python3 "$SRC/tests/integration/bridge_check.py" "$work/run.jsonl" health commands_accepted 80 || fail "HEALTH"
+python3 "$SRC/tests/integration/bridge_check.py" "$work/run.jsonl" \
+  circles , \
+  stop "$stop_us" "$reaction" "$decel" , \
+  moving $((stop_us + 1200000)) $((stop_us + 1500000)) , \
+  health commands_restriction 1 , \
+  health commands_accepted 80 \
+  || fail "see above (moving: the robot should move again once the operator's STOP expired)"
 echo PASS
