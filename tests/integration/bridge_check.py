@@ -7,6 +7,7 @@ may be given at once, separated by "," tokens.
   bridge_check.py LOG.jsonl circles
   bridge_check.py LOG.jsonl stop       T_US REACTION_S DECEL_M_S2   (STOP at T_US)
   bridge_check.py LOG.jsonl silence    T_US REACTION_S DECEL_M_S2 TIMEOUT_S  (last monitor command at T_US)
+  bridge_check.py LOG.jsonl rest_between T_US LO_S HI_S DECEL_M_S2  (at rest LO..HI s after T_US)
   bridge_check.py LOG.jsonl stays_stopped FROM_US TO_US
   bridge_check.py LOG.jsonl moving     FROM_US TO_US
   bridge_check.py LOG.jsonl health     NAME MIN [PROCESS]  (last HEALTH metric NAME of PROCESS >= MIN)
@@ -127,6 +128,18 @@ def run_check(data, check, args):
     elif check == "silence":
         check_stop(truth, int(args[0]), float(args[1]), float(args[2]), delay_s=float(args[3]),
                    what="monitor silence")
+    elif check == "rest_between":
+        # At rest between LO_S and HI_S after T_US (bounds when the cause's
+        # exact time is not known, e.g. the controller's watchdog).
+        t_us, lo, hi, decel = int(args[0]), float(args[1]), float(args[2]), float(args[3])
+        _, _, v0 = at(truth, t_us)
+        if v0 < 0.1:
+            fail(f"the TCP was not moving at {t_us} (speed {v0:.3f} m/s)")
+        t_rest_us, _, _ = rest_after(truth, t_us, decel)
+        got = (t_rest_us - t_us) / 1e6
+        print(f"rest_between: at rest {got:.4f} s after {t_us} (want {lo:.4f}..{hi:.4f})")
+        if not lo <= got <= hi:
+            fail(f"came to rest {got:.4f} s after, not in [{lo:.4f}, {hi:.4f}]")
     elif check in ("stays_stopped", "moving"):
         lo, hi = int(args[0]), int(args[1])
         speeds = [s[3] for s in truth if lo <= s[0] <= hi]
