@@ -277,6 +277,29 @@ TEST_F(BridgeTest, MonitorSilenceLongerThanTheTimeoutSendsStop) {
   ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
 }
 
+TEST_F(BridgeTest, AfterItsOwnStallTheBridgeSendsTheCommandInForceAgain) {
+  connect_ready();
+  command(core::CommandOp::kResume);
+  ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
+  const std::size_t before = ctl.commands().size();
+  // The loop stalled for 200 ms (the controller's watchdog may have tripped);
+  // the monitor's command queued meanwhile arrives first.
+  clock.advance_us(200'000);
+  send_state(0.0);
+  command(core::CommandOp::kResume);
+  ASSERT_TRUE(pump_until([&] { return ctl.commands().size() == before + 1; }));
+  EXPECT_EQ(last_command(), "RESUME");
+  EXPECT_EQ(app->health().counter("stall_resends"), 1.0);
+  // Regular heartbeats afterwards: no more re-sends.
+  for (int i = 0; i < 10; ++i) {
+    send_state(0.0);
+    if (i % 2 == 0) command(core::CommandOp::kResume);
+    advance_ms(20);
+  }
+  EXPECT_EQ(app->health().counter("stall_resends"), 1.0);
+  EXPECT_EQ(ctl.commands().size(), before + 1);
+}
+
 TEST_F(BridgeTest, SlowIsForwardedAsACapAndTheOverrideChecked) {
   connect_ready();
   command(core::CommandOp::kSlow, true, kMonitor, 0.25);
