@@ -6,8 +6,10 @@
 #      watchdog (0.2 s after the last bridge line, which came at most one
 #      50 ms heartbeat period before the freeze) stops it: at rest within
 #      [0.15, 0.2] s + reaction + v/a (+-10% of the whole) after the freeze;
-#  (f) the bridge thawed (SIGCONT) -> it notices its own stall and sends the
-#      command in force again (stall_resends): the robot moves again;
+#  (f) the bridge thawed (SIGCONT) -> it sends a command again (a re-send
+#      after its own stall, or its watchdog's STOP and then the RESUME of the
+#      monitor's commands queued meanwhile, whichever it handles first): the
+#      robot moves again (the controller waits for a new SLOW or RESUME);
 #  (g) robot_bridge killed (SIGKILL) -> the connection drops and the
 #      controller stops at once: at rest after reaction + v/a (+-10%).
 set -euo pipefail
@@ -31,8 +33,6 @@ kill_us=$(now_us)
 kill -KILL "$bridge_pid"
 wait "$bridge_pid" 2>/dev/null || true
 sleep 0.6
-# The last HEALTH of the bridge came before the kill: stall_resends is in it
-# if the bridge published after its thaw (it publishes at 5 Hz).
 stop_cell
 
 read -r lo hi <<<"$(python3 -c "
@@ -47,7 +47,6 @@ python3 "$SRC/tests/integration/bridge_check.py" "$work/run.jsonl" \
   rest_between "$freeze_us" "$lo" "$hi" "$decel" , \
   health robot_watchdog_stops 1 ssm_sim , \
   moving $((thaw_us + 300000)) $((kill_us - 50000)) , \
-  health stall_resends 1 , \
   rest_between "$kill_us" "$klo" "$khi" "$decel" \
   || fail "see above"
 echo PASS
