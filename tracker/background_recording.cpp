@@ -1,0 +1,85 @@
+#include "background_recording.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "lcm_convert.hpp"
+#include "ssm/common/process.hpp"
+
+namespace ssm::tracker {
+
+BackgroundRecording::BackgroundRecording(lcm::LCM& lcm, const common::Clock& clock,
+                                         const TrackerConfig& cfg, int frames)
+    : lcm_(lcm),
+      clock_(clock),
+      cfg_(cfg),
+      frames_(frames),
+      recorder_(cfg.cell),
+      health_(lcm, "tracker", "record-background", cfg.health_rate_hz, cfg.channels.health) {
+  for (const auto& s : cfg_.cell.scanners)
+    subs_.push_back(lcm_.subscribe(cfg_.scan_channel(s.id), &BackgroundRecording::on_message, this));
+  health_.set_level(ssm::health_t::LEVEL_WARN, "recording background (not tracking)");
+}
+
+BackgroundRecording::~BackgroundRecording() {
+  for (auto* s : subs_) lcm_.unsubscribe(s);
+}
+
+void BackgroundRecording::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  ssm::laser_scan_t msg;
+  if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
+    ++rejected_;
+    health_.count("decode_errors");
+    spdlog::warn("{}: message does not decode as laser_scan_t", channel);
+    return;
+  }
+  const core::ScannerConfig* sc = nullptr;
+  for (const auto& s : cfg_.cell.scanners)
+    if (cfg_.scan_channel(s.id) == channel) sc = &s;
+  if (!sc) return;
+  const core::Scan scan = to_scan(msg);
+  std::string reason;
+  if (msg.scanner_id != sc->id) reason = "scanner_id '" + msg.scanner_id + "'";
+  else if (const auto c = core::check_scan(scan, *sc, cfg_.absurd_factor); !c.ok) reason = c.reason;
+  else if (last_stamp_.count(sc->id) && scan.stamp_us <= last_stamp_[sc->id])
+    reason = "repeated or out-of-order stamp";
+  if (!reason.empty()) {
+    ++rejected_;
+    health_.count("scans_rejected_" + sc->id);
+    spdlog::warn("{}: scan seq {} skipped: {}", channel, msg.seq, reason);
+    return;
+  }
+  last_stamp_[sc->id] = scan.stamp_us;
+  recorder_.add(scan);
+  health_.count("scans_" + sc->id);
+}
+
+void BackgroundRecording::step(int timeout_ms) {
+  lcm_.handleTimeout(timeout_ms);
+  health_.set("frames_recorded", recorder_.min_frames());
+  health_.maybe_publish(clock_.now_us());
+}
+
+int BackgroundRecording::run(const std::filesystem::path& file) {
+  const core::TimeUs start = clock_.now_us();
+  while (!done()) {
+    if (common::shutdown_requested()) {
+      spdlog::error("interrupted after {} of {} frames; no background written", recorder_.min_frames(), frames_);
+      return 1;
+    }
+    if (core::us_to_s(clock_.now_us() - start) > cfg_.record_timeout_s) {
+      std::string got;
+      for (const auto& s : cfg_.cell.scanners)
+        got += " " + s.id + "=" + std::to_string(recorder_.frames(s.id));
+      spdlog::error("timeout ({} s) recording background: scans per scanner:{} (need {})",
+                    cfg_.record_timeout_s, got, frames_);
+      return 1;
+    }
+    step(20);
+  }
+  save_background(recorder_.result(), file);
+  spdlog::info("background of {} frames ({} scans skipped) written to {}", recorder_.min_frames(),
+               rejected_, file.string());
+  return 0;
+}
+
+}  // namespace ssm::tracker

@@ -1,0 +1,51 @@
+#include "lcm_convert.hpp"
+
+#include <algorithm>
+
+namespace ssm::tracker {
+
+core::Scan to_scan(const ssm::laser_scan_t& m) {
+  core::Scan s;
+  s.scanner_id = m.scanner_id;
+  s.stamp_us = m.utime;
+  s.angle_min_rad = m.angle_min_rad;
+  s.angle_increment_rad = m.angle_increment_rad;
+  const std::size_t n = std::min<std::size_t>(std::max(m.nranges, 0), m.ranges_m.size());
+  s.ranges_m.assign(m.ranges_m.begin(), m.ranges_m.begin() + static_cast<std::ptrdiff_t>(n));
+  return s;
+}
+
+ssm::track_t to_track_msg(const core::Track& t, core::TimeUs stamp_us) {
+  ssm::track_t m{};
+  m.id = t.id;
+  m.state = static_cast<int8_t>(t.state);
+  const auto& x = t.kf.x();
+  m.x_m = x(0);
+  m.y_m = x(1);
+  m.vx_m_s = x(2);
+  m.vy_m_s = x(3);
+  m.radius_m = t.radius_m;
+  const auto& P = t.kf.P();
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) m.covariance[i][j] = P(i, j);
+  m.leg_count = static_cast<int8_t>(t.leg_count);
+  m.age_s = core::us_to_s(stamp_us - t.born_us);
+  m.time_since_update_s = core::us_to_s(stamp_us - t.updated_us);
+  return m;
+}
+
+void add_polygons(ssm::occlusion_map_t& m, const std::vector<core::Polygon>& polys, int8_t kind) {
+  for (const auto& poly : polys) {
+    ssm::polygon_t p;
+    p.kind = kind;
+    p.npoints = static_cast<int32_t>(poly.size());
+    for (const auto& v : poly) {
+      p.x_m.push_back(v.x_m);
+      p.y_m.push_back(v.y_m);
+    }
+    m.polygons.push_back(std::move(p));
+  }
+  m.npolygons = static_cast<int32_t>(m.polygons.size());
+}
+
+}  // namespace ssm::tracker

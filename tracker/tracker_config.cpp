@@ -1,0 +1,154 @@
+#include "tracker_config.hpp"
+
+#include "ssm/core/config.hpp"
+
+namespace ssm::tracker {
+
+namespace {
+
+// Optional number, checked > 0 (or >= 0) when present.
+double positive_or(const config::Reader& r, std::string_view key, double fallback) {
+  const double v = r.number_or(key, fallback);
+  r.require_positive(key, v);
+  return v;
+}
+double non_negative_or(const config::Reader& r, std::string_view key, double fallback) {
+  const double v = r.number_or(key, fallback);
+  r.require_non_negative(key, v);
+  return v;
+}
+int positive_int_or(const config::Reader& r, std::string_view key, int fallback) {
+  const long long v = r.integer_or(key, fallback);
+  if (v <= 0) r.problem(key, "must be > 0, got " + std::to_string(v));
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+core::PipelineParams read_pipeline_params(const config::Reader& r) {
+  core::PipelineParams p;
+  if (!r.valid()) return p;
+  r.reject_unknown({"background_tolerance_m", "occlusion_every_n_frames", "cluster", "legs", "tracks",
+                    "occlusion"});
+  p.background_tolerance_m = positive_or(r, "background_tolerance_m", p.background_tolerance_m);
+  p.occlusion_every_n_frames =
+      static_cast<int>(r.integer_or("occlusion_every_n_frames", p.occlusion_every_n_frames));
+  if (p.occlusion_every_n_frames < 0) r.problem("occlusion_every_n_frames", "must be >= 0 (0 = off)");
+  if (r.has("cluster")) {
+    const auto c = r.child("cluster");
+    c.reject_unknown({"jump_m", "max_gap_beams", "cluster_tolerance_m", "max_points"});
+    p.cluster.jump_m = positive_or(c, "jump_m", p.cluster.jump_m);
+    p.cluster.max_gap_beams = static_cast<int>(c.integer_or("max_gap_beams", p.cluster.max_gap_beams));
+    if (p.cluster.max_gap_beams < 0) c.problem("max_gap_beams", "must be >= 0");
+    p.cluster.cluster_tolerance_m = positive_or(c, "cluster_tolerance_m", p.cluster.cluster_tolerance_m);
+    p.cluster.max_points = positive_int_or(c, "max_points", p.cluster.max_points);
+  }
+  if (r.has("legs")) {
+    const auto l = r.child("legs");
+    l.reject_unknown({"min_points", "min_width_m", "max_width_m", "merge_distance_m",
+                      "max_leg_separation_m", "leg_radius_m", "min_radius_m"});
+    p.legs.min_points = positive_int_or(l, "min_points", p.legs.min_points);
+    p.legs.min_width_m = non_negative_or(l, "min_width_m", p.legs.min_width_m);
+    p.legs.max_width_m = positive_or(l, "max_width_m", p.legs.max_width_m);
+    p.legs.merge_distance_m = non_negative_or(l, "merge_distance_m", p.legs.merge_distance_m);
+    p.legs.max_leg_separation_m = positive_or(l, "max_leg_separation_m", p.legs.max_leg_separation_m);
+    p.legs.leg_radius_m = positive_or(l, "leg_radius_m", p.legs.leg_radius_m);
+    p.legs.min_radius_m = positive_or(l, "min_radius_m", p.legs.min_radius_m);
+    if (p.legs.min_width_m > p.legs.max_width_m) l.problem("min_width_m", "must be <= max_width_m");
+  }
+  if (r.has("tracks")) {
+    const auto t = r.child("tracks");
+    t.reject_unknown({"accel_var_m2_s4", "meas_var_m2", "init_vel_var_m2_s2", "gate_mahalanobis2",
+                      "gate_distance_m", "confirm_hits", "confirm_window", "coast_timeout_s",
+                      "tentative_timeout_s", "radius_smoothing"});
+    auto& k = p.tracks.kalman;
+    k.accel_var_m2_s4 = positive_or(t, "accel_var_m2_s4", k.accel_var_m2_s4);
+    k.meas_var_m2 = positive_or(t, "meas_var_m2", k.meas_var_m2);
+    k.init_vel_var_m2_s2 = positive_or(t, "init_vel_var_m2_s2", k.init_vel_var_m2_s2);
+    p.tracks.gate_mahalanobis2 = positive_or(t, "gate_mahalanobis2", p.tracks.gate_mahalanobis2);
+    p.tracks.gate_distance_m = positive_or(t, "gate_distance_m", p.tracks.gate_distance_m);
+    p.tracks.confirm_hits = positive_int_or(t, "confirm_hits", p.tracks.confirm_hits);
+    p.tracks.confirm_window = positive_int_or(t, "confirm_window", p.tracks.confirm_window);
+    if (p.tracks.confirm_window > 32) t.problem("confirm_window", "must be <= 32");
+    if (p.tracks.confirm_hits > p.tracks.confirm_window)
+      t.problem("confirm_hits", "must be <= confirm_window");
+    p.tracks.coast_timeout_s = positive_or(t, "coast_timeout_s", p.tracks.coast_timeout_s);
+    p.tracks.tentative_timeout_s = positive_or(t, "tentative_timeout_s", p.tracks.tentative_timeout_s);
+    p.tracks.radius_smoothing = t.number_or("radius_smoothing", p.tracks.radius_smoothing);
+    t.require_range("radius_smoothing", p.tracks.radius_smoothing, 0.0, 1.0);
+  }
+  if (r.has("occlusion")) {
+    const auto o = r.child("occlusion");
+    o.reject_unknown({"same_range_m", "max_merge_span_rad", "min_area_m2"});
+    p.occlusion.same_range_m = non_negative_or(o, "same_range_m", p.occlusion.same_range_m);
+    p.occlusion.max_merge_span_rad = non_negative_or(o, "max_merge_span_rad", p.occlusion.max_merge_span_rad);
+    p.occlusion.min_area_m2 = non_negative_or(o, "min_area_m2", p.occlusion.min_area_m2);
+  }
+  return p;
+}
+
+TrackerConfig load_tracker_config(const std::filesystem::path& file,
+                                  const std::optional<std::filesystem::path>& cell_file) {
+  config::Errors errors;
+  TrackerConfig cfg;
+  const auto root = config::load_yaml_file(file, errors);
+  if (root) {
+    config::Reader r(*root, "", errors);
+    r.reject_unknown({"cell", "background", "impl", "channels", "assembler", "scan_check",
+                      "fault_period_s", "health_rate_hz", "record_timeout_s", "pipeline"});
+    if (cell_file) {
+      // A cell config or a scenario: both carry a `cell:` section (mapping or path).
+      config::Errors cell_errors;
+      if (const auto cell_root = config::load_yaml_file(*cell_file, cell_errors)) {
+        config::Reader top(*cell_root, "", cell_errors);
+        cfg.cell = core::read_cell_section(top, *cell_file);
+      }
+      for (const auto& p : cell_errors.problems())
+        errors.add("--cell " + cell_file->string() + ": " + p.key, p.what);
+    } else {
+      cfg.cell = core::read_cell_section(r, file);
+    }
+    if (r.has("background")) cfg.background_file = config::resolve_path(file, r.text("background"));
+    cfg.impl = r.text_or("impl", cfg.impl);
+    if (r.has("channels")) {
+      const auto c = r.child("channels");
+      c.reject_unknown({"tracks", "occlusion", "scan_prefix", "health"});
+      cfg.channels.tracks = c.text_or("tracks", cfg.channels.tracks);
+      cfg.channels.occlusion = c.text_or("occlusion", cfg.channels.occlusion);
+      cfg.channels.scan_prefix = c.text_or("scan_prefix", cfg.channels.scan_prefix);
+      cfg.channels.health = c.text_or("health", cfg.channels.health);
+    }
+    if (r.has("assembler")) {
+      const auto a = r.child("assembler");
+      a.reject_unknown({"max_wait_s", "silent_timeout_s"});
+      cfg.assembler.max_wait_s = positive_or(a, "max_wait_s", cfg.assembler.max_wait_s);
+      cfg.assembler.silent_timeout_s = positive_or(a, "silent_timeout_s", cfg.assembler.silent_timeout_s);
+    }
+    if (r.has("scan_check")) {
+      const auto s = r.child("scan_check");
+      s.reject_unknown({"absurd_factor"});
+      cfg.absurd_factor = s.number_or("absurd_factor", cfg.absurd_factor);
+      if (cfg.absurd_factor < 1.0) s.problem("absurd_factor", "must be >= 1");
+    }
+    cfg.fault_period_s = positive_or(r, "fault_period_s", cfg.fault_period_s);
+    cfg.health_rate_hz = r.number_or("health_rate_hz", cfg.health_rate_hz);
+    r.require_range("health_rate_hz", cfg.health_rate_hz, 1.0, 10.0);
+    cfg.record_timeout_s = positive_or(r, "record_timeout_s", cfg.record_timeout_s);
+    if (r.has("pipeline")) cfg.pipeline = read_pipeline_params(r.child("pipeline"));
+  }
+  if (!errors.empty()) throw config::ConfigError(file.string(), std::move(errors));
+  return cfg;
+}
+
+}  // namespace ssm::tracker
+
+namespace ssm::tracker {
+core::Background load_matching_background(const std::filesystem::path& file, const core::CellConfig& cell) {
+  core::Background bg = core::load_background(file);
+  config::Errors errors;
+  for (const auto& m : core::background_mismatches(bg, cell))
+    errors.add("background", m + " (recorded with another scanner geometry: record a new one)");
+  if (!errors.empty()) throw config::ConfigError(file.string(), std::move(errors));
+  return bg;
+}
+}  // namespace ssm::tracker

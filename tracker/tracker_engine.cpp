@@ -1,0 +1,203 @@
+#include "tracker_engine.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "lcm_convert.hpp"
+
+namespace ssm::tracker {
+
+namespace {
+
+std::vector<std::string> ids_of(const core::CellConfig& cell) {
+  std::vector<std::string> ids;
+  for (const auto& s : cell.scanners) ids.push_back(s.id);
+  return ids;
+}
+
+std::string seconds(double s) {
+  if (!std::isfinite(s)) return "ever";
+  std::ostringstream o;
+  o.precision(2);
+  o << std::fixed << s << " s";
+  return o.str();
+}
+
+}  // namespace
+
+TrackerEngine::TrackerEngine(const TrackerConfig& cfg, const core::Background& background,
+                             std::unique_ptr<core::Clusterer> clusterer)
+    : cfg_(cfg),
+      pipeline_(cfg.cell, background, cfg.pipeline, std::move(clusterer)),
+      assembler_(ids_of(cfg.cell), cfg.assembler) {
+  last_reject_.resize(cfg_.cell.scanners.size());
+  last_reject_us_.assign(cfg_.cell.scanners.size(), 0);
+  for (const auto& s : cfg_.cell.scanners) {
+    counters_["scans_" + s.id] = 0;
+    counters_["scans_rejected_" + s.id] = 0;
+  }
+  counters_["frames"] = 0;
+  counters_["frames_degraded"] = 0;
+  counters_["fault_lists"] = 0;
+}
+
+void TrackerEngine::on_decode_error(const std::string& channel) {
+  count("decode_errors");
+  spdlog::warn("{}: message does not decode as laser_scan_t", channel);
+}
+
+void TrackerEngine::on_scan(const ssm::laser_scan_t& msg, const std::string& channel,
+                            core::TimeUs arrival_us, EngineOutput& out) {
+  if (first_poll_us_ == 0) first_poll_us_ = arrival_us;
+  int i = -1;
+  for (std::size_t k = 0; k < cfg_.cell.scanners.size(); ++k)
+    if (cfg_.scan_channel(cfg_.cell.scanners[k].id) == channel) i = static_cast<int>(k);
+  if (i < 0) {
+    count("scans_unknown_channel");
+    return;
+  }
+  // Frames whose wait expired before this scan arrived go first.
+  assembler_.poll(arrival_us, ready_);
+  const core::ScannerConfig& sc = cfg_.cell.scanners[i];
+  std::string reason;
+  std::string kind = "bad";
+  core::Scan scan = to_scan(msg);
+  if (msg.scanner_id != sc.id) {
+    reason = "scanner_id '" + msg.scanner_id + "' on " + channel;
+  } else if (const auto check = core::check_scan(scan, sc, cfg_.absurd_factor); !check.ok) {
+    reason = check.reason;
+  } else {
+    const auto r = assembler_.add(std::move(scan), arrival_us, ready_);
+    if (r == core::AddResult::accepted) {
+      count("scans_" + sc.id);
+      last_reject_[i].clear();
+      last_usable_us_ = arrival_us;
+    } else {
+      reason = std::string(core::to_string(r)) + " " + std::to_string(msg.utime);
+      kind = r == core::AddResult::duplicate ? "duplicate" : "out_of_order";
+    }
+  }
+  if (!reason.empty()) {
+    count("scans_rejected");
+    count("scans_rejected_" + sc.id);
+    count("scans_" + kind + "_" + sc.id);
+    const double n = counters_["scans_rejected_" + sc.id];
+    if (n <= 5 || std::fmod(n, 100.0) == 0.0)
+      spdlog::warn("{}: scan seq {} rejected ({} so far): {}", channel, msg.seq, n, reason);
+    last_reject_[i] = reason;
+    last_reject_us_[i] = arrival_us;
+  }
+  for (const auto& f : ready_) process(f, arrival_us, out);
+  ready_.clear();
+}
+
+void TrackerEngine::poll(core::TimeUs now_us, EngineOutput& out) {
+  if (first_poll_us_ == 0) first_poll_us_ = now_us;
+  assembler_.poll(now_us, ready_);
+  for (const auto& f : ready_) process(f, now_us, out);
+  ready_.clear();
+  const core::TimeUs since = std::max(last_usable_us_, first_poll_us_);
+  if (core::us_to_s(now_us - since) <= cfg_.assembler.silent_timeout_s) return;
+  if (last_fault_us_ != 0 && core::us_to_s(now_us - last_fault_us_) < cfg_.fault_period_s) return;
+  last_fault_us_ = now_us;
+  ssm::track_list_t m{};
+  m.utime = now_us;
+  m.tracker_name = name();
+  m.seq = seq_++;
+  m.status = ssm::track_list_t::STATUS_FAULT;
+  std::string text = "no usable scan for " + seconds(core::us_to_s(now_us - since));
+  for (std::size_t k = 0; k < cfg_.cell.scanners.size(); ++k)
+    text += "; " + missing_text(static_cast<int>(k), now_us);
+  m.status_text = text;
+  count("fault_lists");
+  out.tracks.push_back(std::move(m));
+}
+
+std::string TrackerEngine::missing_text(int i, core::TimeUs now_us) const {
+  const std::string& id = cfg_.cell.scanners[i].id;
+  const bool rejected_recently =
+      !last_reject_[i].empty() &&
+      core::us_to_s(now_us - last_reject_us_[i]) <= cfg_.assembler.silent_timeout_s;
+  std::string t;
+  if (assembler_.silent(i, now_us) || !std::isfinite(assembler_.age_s(i, now_us)))
+    t = id + " silent (no usable scan for " + seconds(assembler_.age_s(i, now_us)) + ")";
+  else
+    t = id + " missing from this frame";
+  if (rejected_recently) t += ", last scan rejected: " + last_reject_[i];
+  return t;
+}
+
+void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, EngineOutput& out) {
+  if (frame.stamp_us <= last_frame_stamp_us_) {
+    // A late frame (its newest scan older than the last frame's): the tracks
+    // have moved on; counted and dropped.
+    count("frames_stale_dropped");
+    return;
+  }
+  last_frame_stamp_us_ = frame.stamp_us;
+  const auto t0 = std::chrono::steady_clock::now();
+  const core::FrameOutput& fo = pipeline_.process(frame);
+
+  ssm::track_list_t m{};
+  m.utime = frame.stamp_us;
+  m.tracker_name = name();
+  m.seq = seq_++;
+  std::string missing;
+  for (std::size_t k = 0; k < frame.scans.size(); ++k) {
+    if (frame.scans[k]) {
+      m.scan_ids.push_back(frame.scans[k]->scanner_id);
+      m.scan_utimes.push_back(frame.scans[k]->stamp_us);
+    } else {
+      missing += (missing.empty() ? "" : "; ") + missing_text(static_cast<int>(k), now_us);
+    }
+  }
+  m.nscans = static_cast<int32_t>(m.scan_ids.size());
+  for (const auto& t : pipeline_.tracks()) m.tracks.push_back(to_track_msg(t, frame.stamp_us));
+  m.ntracks = static_cast<int32_t>(m.tracks.size());
+  degraded_ = !missing.empty();
+  degraded_text_ = missing;
+  m.status = degraded_ ? ssm::track_list_t::STATUS_DEGRADED : ssm::track_list_t::STATUS_OK;
+  m.status_text = degraded_ ? "degraded: " + missing : "ok";
+  if (fo.occlusion_updated) {
+    ssm::occlusion_map_t o{};
+    o.utime = frame.stamp_us;
+    o.tracker_name = name();
+    add_polygons(o, pipeline_.static_occlusion(), ssm::polygon_t::KIND_STATIC);
+    add_polygons(o, fo.dynamic_occlusion, ssm::polygon_t::KIND_DYNAMIC);
+    out.occlusion.push_back(std::move(o));
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  m.processing_time_us = std::chrono::duration_cast<std::chrono::microseconds>(t1 - t0).count();
+  last_processing_us_ = static_cast<double>(m.processing_time_us);
+  count("frames");
+  if (degraded_) count("frames_degraded");
+  out.tracks.push_back(std::move(m));
+}
+
+int8_t TrackerEngine::level(core::TimeUs now_us, std::string& text) const {
+  const core::TimeUs since = std::max(last_usable_us_, first_poll_us_);
+  if (first_poll_us_ != 0 && core::us_to_s(now_us - since) > cfg_.assembler.silent_timeout_s) {
+    text = "FAULT: no usable scan for " + seconds(core::us_to_s(now_us - since));
+    return ssm::health_t::LEVEL_ERROR;
+  }
+  std::string silent;
+  for (std::size_t k = 0; k < cfg_.cell.scanners.size(); ++k)
+    if (assembler_.silent(static_cast<int>(k), now_us))
+      silent += (silent.empty() ? "" : "; ") + missing_text(static_cast<int>(k), now_us);
+  if (!silent.empty()) {
+    text = "DEGRADED: " + silent;
+    return ssm::health_t::LEVEL_WARN;
+  }
+  if (degraded_) {
+    text = "DEGRADED: " + degraded_text_;
+    return ssm::health_t::LEVEL_WARN;
+  }
+  text = "ok";
+  return ssm::health_t::LEVEL_OK;
+}
+
+}  // namespace ssm::tracker

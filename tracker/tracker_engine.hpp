@@ -1,0 +1,83 @@
+#pragma once
+// The tracker between decoded LCM messages: checks every scan, assembles
+// frames across scanners by arrival time, runs the pipeline and builds the
+// TRACKS / OCCLUSION messages with their status. No LCM transport and no
+// clock of its own: arrival and current times are arguments, so the live
+// process and offline re-tracking (log receive times) run the same code.
+//
+// Status of a TRACKS message: OK when every scanner of the cell contributed;
+// DEGRADED when some did not (the text names each and why: silent for how
+// long, last scan rejected and why, or just missing from this frame); FAULT,
+// without tracks, while no scanner delivers usable scans (published every
+// fault_period_s so that consumers see it rather than mere silence).
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ssm/core/frame_assembler.hpp"
+#include "ssm/core/tracker_pipeline.hpp"
+#include "ssm/health_t.hpp"
+#include "ssm/laser_scan_t.hpp"
+#include "ssm/occlusion_map_t.hpp"
+#include "ssm/track_list_t.hpp"
+#include "tracker_config.hpp"
+
+namespace ssm::tracker {
+
+struct EngineOutput {
+  std::vector<ssm::track_list_t> tracks;
+  std::vector<ssm::occlusion_map_t> occlusion;
+  void clear() {
+    tracks.clear();
+    occlusion.clear();
+  }
+};
+
+class TrackerEngine {
+ public:
+  // Throws config::ConfigError when the background does not match the cell.
+  TrackerEngine(const TrackerConfig& cfg, const core::Background& background,
+                std::unique_ptr<core::Clusterer> clusterer);
+
+  // A scan decoded from `channel` arriving at arrival_us.
+  void on_scan(const ssm::laser_scan_t& msg, const std::string& channel, core::TimeUs arrival_us,
+               EngineOutput& out);
+  // A message on a scan channel that did not decode.
+  void on_decode_error(const std::string& channel);
+  // Time passes: releases frames whose wait expired, reports FAULT when silent.
+  void poll(core::TimeUs now_us, EngineOutput& out);
+
+  std::string name() const { return pipeline_.name(); }
+  const std::vector<std::string>& scanner_ids() const { return assembler_.ids(); }
+  // Counters for HEALTH (totals since start), e.g. "scans_rejected_right".
+  const std::map<std::string, double>& counters() const { return counters_; }
+  // Level (health_t::LEVEL_*) and text for HEALTH at now_us.
+  int8_t level(core::TimeUs now_us, std::string& text) const;
+  double last_processing_time_us() const { return last_processing_us_; }
+  double scanner_age_s(int i, core::TimeUs now_us) const { return assembler_.age_s(i, now_us); }
+  const core::TrackerPipeline& pipeline() const { return pipeline_; }
+
+ private:
+  void process(const core::Frame& frame, core::TimeUs now_us, EngineOutput& out);
+  std::string missing_text(int i, core::TimeUs now_us) const;
+  void count(const std::string& name, double n = 1.0) { counters_[name] += n; }
+
+  TrackerConfig cfg_;
+  core::TrackerPipeline pipeline_;
+  core::FrameAssembler assembler_;
+  std::vector<core::Frame> ready_;
+  std::map<std::string, double> counters_;
+  std::vector<std::string> last_reject_;        // per scanner, empty when the last scan was fine
+  std::vector<core::TimeUs> last_reject_us_;
+  core::TimeUs last_usable_us_ = 0;             // arrival of the last accepted scan
+  core::TimeUs first_poll_us_ = 0;
+  core::TimeUs last_fault_us_ = 0;
+  core::TimeUs last_frame_stamp_us_ = 0;
+  int seq_ = 0;
+  double last_processing_us_ = 0.0;
+  bool degraded_ = false;
+  std::string degraded_text_;
+};
+
+}  // namespace ssm::tracker
