@@ -1,0 +1,53 @@
+#pragma once
+// Shared by the tracker process tests: the NIST cell and config, an empty-cell
+// background by ray casting, and synthetic laser_scan_t messages.
+#include <string>
+
+#include "lcm_convert.hpp"
+#include "ssm/core/background.hpp"
+#include "ssm/core/scan_synth.hpp"
+#include "tracker_config.hpp"
+
+namespace ssm::test {
+
+inline std::string source(const std::string& rel) { return std::string(SSM_SOURCE_DIR) + "/" + rel; }
+
+inline tracker::TrackerConfig nist_config() {
+  return tracker::load_tracker_config(source("config/tracker/nist.yaml"));
+}
+
+inline core::Background empty_background(const core::CellConfig& cell) {
+  core::BackgroundRecorder rec(cell);
+  for (const auto& s : cell.scanners) rec.add(core::synth_scan(s, core::cell_scene(cell), 0));
+  return rec.result();
+}
+
+// The scan message scanner `s` sends of the cell plus `people` at stamp_us.
+inline ssm::laser_scan_t scan_msg(const core::CellConfig& cell, const core::ScannerConfig& s,
+                                  const core::SynthScene& people, core::TimeUs stamp_us, int seq = 0) {
+  core::SynthScene scene = core::cell_scene(cell);
+  scene.circles.insert(scene.circles.end(), people.circles.begin(), people.circles.end());
+  const core::Scan scan = core::synth_scan(s, scene, stamp_us);
+  ssm::laser_scan_t m{};
+  m.utime = stamp_us;
+  m.device_utime = stamp_us;
+  m.scanner_id = s.id;
+  m.seq = seq;
+  m.angle_min_rad = scan.angle_min_rad;
+  m.angle_increment_rad = scan.angle_increment_rad;
+  m.range_min_m = s.range_min_m;
+  m.range_max_m = s.range_max_m;
+  m.scan_time_s = 1.0 / s.rate_hz;
+  m.nranges = static_cast<int32_t>(scan.ranges_m.size());
+  m.ranges_m = scan.ranges_m;
+  m.nintensities = 0;
+  return m;
+}
+
+inline core::SynthScene one_person(core::Point2 p) {
+  core::SynthScene s;
+  core::add_person(s, p, 0.0);
+  return s;
+}
+
+}  // namespace ssm::test

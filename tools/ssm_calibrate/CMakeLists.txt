@@ -1,0 +1,10 @@
+# ssm_calibrate: scanner-to-scanner ICP and tracker-to-robot registration (needs PCL).
+if(NOT TARGET ssm_core_pcl)
+  message(WARNING "ssm_calibrate needs PCL (ssm_core_pcl); not built")
+  return()
+endif()
+add_library(ssm_calibrate_lib STATIC calibrate.cpp)
+target_include_directories(ssm_calibrate_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ssm_calibrate_lib PUBLIC ssm_core ssm_core_pcl PRIVATE ssm_warnings)
+add_executable(ssm_calibrate main.cpp)
+target_link_libraries(ssm_calibrate PRIVATE ssm_calibrate_lib ssm_common ssm_warnings)
