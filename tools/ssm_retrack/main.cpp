@@ -1,0 +1,95 @@
+// ssm_retrack LOG -o OUT.lcm --impl NAME: offline re-tracking of a recorded log.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <optional>
+
+#include "implementations.hpp"
+#include "retrack.hpp"
+#include "ssm/common/process.hpp"
+#include "ssm/core/config.hpp"
+
+int main(int argc, char** argv) {
+  using namespace ssm;
+  CLI::App app{
+      "Offline re-tracking (SPEC section 5): runs a tracker implementation in-process over an LCM log,\n"
+      "deterministically and as fast as the CPU allows, and writes OUT with every original event plus\n"
+      "the new TRACKS and OCCLUSION (originals on those channels are replaced). Progress on stderr.\n"
+      "Exit status: 0 done, 2 unusable input."};
+  std::string log, out, impl = "legs", config_file = "config/tracker/nist.yaml", cell_file, background,
+                        save_background, tracks = "TRACKS", occlusion = "OCCLUSION", log_level = "info";
+  int frames = 25, occl_every = -1;
+  bool quiet = false;
+  app.add_option("LOG", log, "input LCM log")->required()->check(CLI::ExistingFile);
+  app.add_option("-o,--output", out, "output LCM log (never overwritten)")->required();
+  app.add_option("--impl", impl, "tracker implementation")->capture_default_str();
+  app.add_option("--config", config_file, "tracker configuration (cell, tuning, scan channels)")
+      ->capture_default_str();
+  app.add_option("--cell", cell_file, "cell config or scenario replacing the configuration's cell");
+  app.add_option("--tracks-channel", tracks, "channel of the new track lists")->capture_default_str();
+  app.add_option("--occlusion-channel", occlusion, "channel of the new occlusion maps")->capture_default_str();
+  app.add_option("--background", background,
+                 "background file; without it the background is recorded from the log's first scans");
+  app.add_option("--background-frames", frames,
+                 "scans per scanner recorded from the start of the log when no --background is given "
+                 "(the cell must be empty then)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--save-background", save_background, "write the background recorded from the log here");
+  app.add_option("--occlusion-every", occl_every,
+                 "dynamic occlusion every N-th frame, 0 = off (default: the configuration's)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("-q,--quiet", quiet, "no progress line");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  common::setup_logging("ssm_retrack", log_level);
+
+  tools::RetrackOptions opt;
+  try {
+    opt.config = tracker::load_tracker_config(
+        config_file, cell_file.empty() ? std::nullopt : std::optional<std::filesystem::path>(cell_file));
+  } catch (const config::ConfigError& e) {
+    spdlog::critical("invalid configuration:\n{}", e.what());
+    return 2;
+  }
+  if (!tracker::tracker_implementations().has(impl)) {
+    spdlog::critical("unknown implementation '{}'", impl);
+    return 2;
+  }
+  if (occl_every >= 0) opt.config.pipeline.occlusion_every_n_frames = occl_every;
+  opt.log = log;
+  opt.out = out;
+  opt.impl = impl;
+  opt.tracks_channel = tracks;
+  opt.occlusion_channel = occlusion;
+  opt.background_file = background;
+  opt.background_frames = frames;
+  opt.save_background = save_background;
+  auto progress = [&](double f, const tools::RetrackStats& s) {
+    if (quiet) return;
+    std::fprintf(stderr, "\rssm_retrack: %5.1f %%  %lld scans  %lld track lists", 100.0 * f,
+                 static_cast<long long>(s.scans), static_cast<long long>(s.track_lists));
+    if (f >= 1.0) std::fprintf(stderr, "\n");
+  };
+  try {
+    const auto s = tools::run_retrack(opt, progress);
+    std::fprintf(stderr,
+                 "ssm_retrack: %s on %s: background %s\n"
+                 "  %lld events in, %lld copied, %lld replaced; %lld scans (%lld undecodable)\n"
+                 "  %lld track lists on %s (%lld degraded, %lld fault), %lld occlusion maps on %s\n"
+                 "  %.2f s of log in %.3f s: %.0fx real time\n",
+                 impl.c_str(), log.c_str(), s.background_source.c_str(), static_cast<long long>(s.events_in),
+                 static_cast<long long>(s.events_copied), static_cast<long long>(s.events_replaced),
+                 static_cast<long long>(s.scans), static_cast<long long>(s.scan_decode_errors),
+                 static_cast<long long>(s.track_lists), tracks.c_str(), static_cast<long long>(s.degraded),
+                 static_cast<long long>(s.faults), static_cast<long long>(s.occlusion_maps), occlusion.c_str(),
+                 s.log_duration_s, s.wall_s, s.speed_x);
+    return 0;
+  } catch (const config::ConfigError& e) {
+    spdlog::critical("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::critical("{}", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,54 @@
+#pragma once
+// Offline re-tracking: runs a tracker implementation in-process over a
+// recorded log, as fast as the CPU allows and deterministically (frames are
+// assembled by the log's receive times, never by the wall clock), and writes
+// a new log holding every original event plus the new TRACKS / OCCLUSION,
+// each written right after the event that completed its frame. Original
+// events on the output channels are replaced (dropped and counted).
+//
+// Background: from a file, or recorded from the log's first N scans of every
+// scanner (the cell must have been empty then; the report says which).
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "tracker_config.hpp"
+
+namespace ssm::tools {
+
+struct RetrackOptions {
+  std::filesystem::path log, out;
+  tracker::TrackerConfig config;             // cell, tuning, scan channels
+  std::string impl = "legs";
+  std::string tracks_channel = "TRACKS";
+  std::string occlusion_channel = "OCCLUSION";
+  std::filesystem::path background_file;     // empty: record from the log
+  int background_frames = 25;                // scans per scanner when recording from the log
+  std::filesystem::path save_background;     // optional: write the recorded background here
+};
+
+struct RetrackStats {
+  std::int64_t events_in = 0;
+  std::int64_t events_copied = 0;
+  std::int64_t events_replaced = 0;          // originals on the output channels, dropped
+  std::int64_t scans = 0;
+  std::int64_t scan_decode_errors = 0;
+  std::int64_t track_lists = 0;
+  std::int64_t occlusion_maps = 0;
+  std::int64_t degraded = 0, faults = 0;
+  double log_duration_s = 0.0;
+  double wall_s = 0.0;
+  double speed_x = 0.0;                      // log duration / wall time
+  std::string background_source;             // what the background was made from
+};
+
+// progress(fraction done, stats so far) is called now and then (not at every event).
+using RetrackProgress = std::function<void(double, const RetrackStats&)>;
+
+// Throws std::runtime_error / config::ConfigError on unusable input (unreadable
+// log, background that does not match, too few scans to record one, existing output).
+RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progress = {});
+
+}  // namespace ssm::tools

@@ -1,0 +1,51 @@
+// track_compare LOG --truth GROUND_TRUTH --tracks CH1,CH2: tracker comparison.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+#include <iostream>
+
+#include "ssm/common/process.hpp"
+#include "track_compare.hpp"
+
+int main(int argc, char** argv) {
+  using namespace ssm;
+  CLI::App app{
+      "Tracker comparison (SPEC section 11): CLEAR MOT (MOTA, MOTP with a distance gate), IDF1, ID\n"
+      "switches, false positives, misses and processing-time p50/p99 per TRACKS channel of a log against\n"
+      "its ground truth; a table on stdout and optionally JSON. Exit status: 0 done, 2 unusable input."};
+  tools::CompareOptions opt;
+  std::string log, json, log_level = "info";
+  app.add_option("LOG", log, "LCM log with ground truth and track lists")->required()->check(CLI::ExistingFile);
+  app.add_option("--truth", opt.truth_channel, "ground-truth channel (ground_truth_t)")->capture_default_str();
+  app.add_option("--tracks", opt.tracks_channels, "track_list_t channels to compare, comma separated")
+      ->required()->delimiter(',');
+  app.add_option("--gate-m", opt.gate_m, "match distance gate")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--max-truth-gap-s", opt.max_truth_gap_s, "lists farther than this from any truth sample are not scored")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_flag("--include-tentative", opt.include_tentative, "score tentative tracks too (default: confirmed and coasting)");
+  app.add_option("--json", json, "also write the results as JSON to FILE");
+  app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  common::setup_logging("track_compare", log_level);
+  try {
+    const auto r = tools::compare_tracks(log, opt);
+    if (r.truth_samples == 0) {
+      spdlog::critical("{}: no ground truth on {}", log, opt.truth_channel);
+      return 2;
+    }
+    std::cout << tools::format_table(r, opt.gate_m);
+    if (!json.empty()) {
+      std::ofstream out(json);
+      out << tools::to_json(r, opt);
+      if (!out) {
+        spdlog::critical("cannot write {}", json);
+        return 2;
+      }
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::critical("{}", e.what());
+    return 2;
+  }
+}
