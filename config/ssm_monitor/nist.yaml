@@ -1,0 +1,52 @@
+# ssm_monitor for the NIST testbed trials (schema: ssm_monitor/README.md).
+# S = K_H (T_R + T_B) + K_R T_R + B + C,  C = max(C_H, r_h) + max(C_R, r_r) + uncertainty.
+ssm_monitor:
+  mode: dynamic                # --mode overrides
+  t_r_s: 0.41                  # T_R: detection plus command (NIST timing calibration)
+  a_m_s2: 5.0                  # A: worst-case deceleration
+  c_h_m: 0.9                   # C_H: region around the human (at least the track radius)
+  c_r_m: 0.25                  # C_R: region around a robot circle (at least its radius)
+  k_h_static_m_s: 2.0          # ISO 13855 walking speed: static mode and unseen people
+  human_speed_floor_m_s: 0.2   # dynamic/directional K_H never below this (tracker noise at rest)
+  k_sigma: 2.0                 # uncertainty = k sigma from the track covariance
+  hysteresis_m: 0.2            # release only when D - S >= 0.2 m ...
+  hold_time_s: 1.0             # ... continuously for 1 s
+  max_future_skew_s: 0.05      # an input stamped further ahead of now is contradictory
+  timeouts:
+    tracks_s: 0.5              # the scanners' own latency is ~0.2 s; frames come at 25 Hz
+    robot_s: 0.2
+    occlusion_s: 0.5
+  slow:
+    enabled: true
+    caps_m_s: [1.5, 1.0, 0.75, 0.5, 0.35, 0.25, 0.15, 0.1]  # tried from the top (below the programmed speed)
+    min_cap_m_s: 0.1
+  degraded:                    # a scanner missing: larger C, at most 0.25 m/s
+    extra_margin_m: 0.3
+    max_speed_m_s: 0.25
+  occlusion:
+    policy: slow               # ignore | slow | stop (SPEC default slow)
+    min_area_m2: 0.05          # a smaller hidden region cannot hold a person
+  # Hidden regions count only inside this polygon: the floor between the two
+  # columns (x = +-2.5), where a person can stand next to the robot's path.
+  # The columns' shadows (x beyond -+2.65) are entered only through the area
+  # both scanners see, so a person there was tracked on the way in.
+  protected_area: [[-2.4, -4.5], [2.4, -4.5], [2.4, 4.5], [-2.4, 4.5]]
+  danger_index:                # shown in SSM_STATUS per pair; not used as a cap here
+    enabled: true
+    use_as_slow_cap: false
+    weights: {distance: 0.4, force: 0.3, accel: 0.3}
+    stop_time_s: 0.51          # T_R + T_B at 0.5 m/s
+    body_region: head          # 130 N (pain)
+    hic_limit: 250
+    hic_duration_s: 0.025      # a_c = 39.8 g
+    impact_model: mass_spring
+    human_mass_kg: 5.0
+    stiffness_n_m: 250000
+    robot_mass_kg: 20.0
+  key_file: ../keys/demo_cell.key
+  sender: ssm_monitor          # the bridge's monitor_sender
+  heartbeat_hz: 20
+  decision_period_s: 0.01      # timer decisions between inputs (staleness, end of hold)
+  health_rate_hz: 2
+  channels: {tracks: TRACKS, robot_circles: ROBOT_CIRCLES, occlusion: OCCLUSION,
+             command: SSM_COMMAND, status: SSM_STATUS, health: HEALTH}

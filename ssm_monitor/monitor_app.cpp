@@ -1,0 +1,203 @@
+#include "ssm_monitor/monitor_app.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "ssm/core/command_gate.hpp"
+#include "ssm/health_t.hpp"
+#include "ssm_monitor/lcm_convert.hpp"
+
+namespace ssm::monitor {
+
+MonitorApp::MonitorApp(lcm::LCM& lcm, const common::Clock& clock, MonitorSettings settings)
+    : lcm_(lcm),
+      clock_(clock),
+      s_(std::move(settings)),
+      health_(lcm, "ssm_monitor", s_.channels.tracks, s_.health_rate_hz, s_.channels.health) {
+  lcm_.subscribe(s_.channels.tracks, &MonitorApp::on_tracks, this);
+  lcm_.subscribe(s_.channels.robot_circles, &MonitorApp::on_robot, this);
+  if (core::needs_occlusion(s_.decision)) lcm_.subscribe(s_.channels.occlusion, &MonitorApp::on_occlusion, this);
+  const TimeUs now = clock_.now_us();
+  // Sequence numbers start at the start-up time in us: a restarted monitor
+  // continues above every seq it sent before (it sends far fewer than 1e6
+  // commands per second), so the bridge's replay check never refuses it.
+  seq_ = now;
+  spdlog::info("ssm_monitor: mode {}, tracks '{}', robot '{}', occlusion '{}' (policy {}), sender '{}', "
+               "heartbeat {} ms",
+               core::to_string(s_.decision.mode), s_.channels.tracks, s_.channels.robot_circles,
+               s_.channels.occlusion, core::to_string(s_.decision.occlusion_policy), s_.sender,
+               s_.heartbeat_period_us / 1000);
+  decide_now(now, "start-up");
+}
+
+// ---------------------------------------------------------------- main loop
+
+void MonitorApp::spin_once(int max_wait_ms) {
+  const TimeUs now = clock_.now_us();
+  if (lcm_.handleTimeout(wait_ms(now, max_wait_ms)) > 0) {
+    // Drain what is queued (bounded, so the timers still run).
+    for (int i = 0; i < 64 && lcm_.handleTimeout(0) > 0; ++i) {}
+  }
+  tick();
+}
+
+int MonitorApp::wait_ms(TimeUs now, int max_wait_ms) const {
+  TimeUs next = std::min(last_decision_us_ + s_.decision_period_us, next_heartbeat_us_);
+  const TimeUs wait_us = std::clamp<TimeUs>(next - now, 0, static_cast<TimeUs>(max_wait_ms) * 1000);
+  return static_cast<int>((wait_us + 999) / 1000);
+}
+
+void MonitorApp::tick() {
+  const TimeUs now = clock_.now_us();
+  if (now - last_decision_us_ >= s_.decision_period_us) decide_now(now, "timer");
+  if (now >= next_heartbeat_us_) {
+    health_.count("heartbeats");
+    publish_command(now);
+  }
+  update_health(now);
+}
+
+bool MonitorApp::log_allowed(const std::string& key, TimeUs now) {
+  auto [it, inserted] = last_log_us_.try_emplace(key, now);
+  if (inserted) return true;
+  if (now - it->second < 1'000'000) return false;
+  it->second = now;
+  return true;
+}
+
+// ---------------------------------------------------------------- inputs
+
+namespace {
+
+template <typename Msg>
+bool decode(const lcm::ReceiveBuffer* rbuf, Msg& msg) {
+  return msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) >= 0;
+}
+
+}  // namespace
+
+void MonitorApp::on_tracks(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  const TimeUs now = clock_.now_us();
+  ssm::track_list_t msg;
+  if (!decode(rbuf, msg)) {
+    health_.count("decode_errors");
+    if (log_allowed("decode_tracks", now))
+      spdlog::warn("{}: cannot decode track_list_t ({} bytes): ignored, the old tracks age", channel,
+                   rbuf->data_size);
+    return;
+  }
+  health_.count("tracks_received");
+  if (tracks_ && msg.utime < tracks_->utime) {
+    health_.count("tracks_out_of_order");
+    return;  // keep the newer frame; an old one must not make the data look fresher or different
+  }
+  tracks_ = from_lcm(msg);
+  decide_now(now, "tracks");
+}
+
+void MonitorApp::on_robot(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  const TimeUs now = clock_.now_us();
+  ssm::robot_circles_t msg;
+  if (!decode(rbuf, msg)) {
+    health_.count("decode_errors");
+    if (log_allowed("decode_robot", now))
+      spdlog::warn("{}: cannot decode robot_circles_t ({} bytes): ignored", channel, rbuf->data_size);
+    return;
+  }
+  health_.count("robot_received");
+  if (robot_ && msg.utime < robot_->utime) {
+    health_.count("robot_out_of_order");
+    return;
+  }
+  robot_ = from_lcm(msg);
+  decide_now(now, "robot");
+}
+
+void MonitorApp::on_occlusion(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  const TimeUs now = clock_.now_us();
+  ssm::occlusion_map_t msg;
+  if (!decode(rbuf, msg)) {
+    health_.count("decode_errors");
+    if (log_allowed("decode_occlusion", now))
+      spdlog::warn("{}: cannot decode occlusion_map_t ({} bytes): ignored", channel, rbuf->data_size);
+    return;
+  }
+  health_.count("occlusion_received");
+  if (occlusion_ && msg.utime < occlusion_->utime) {
+    health_.count("occlusion_out_of_order");
+    return;
+  }
+  occlusion_ = from_lcm(msg);
+  decide_now(now, "occlusion");
+}
+
+// ---------------------------------------------------------------- decision and outputs
+
+void MonitorApp::decide_now(TimeUs now, const char* trigger) {
+  const core::MonitorInputs in{tracks_ ? &*tracks_ : nullptr, robot_ ? &*robot_ : nullptr,
+                               occlusion_ ? &*occlusion_ : nullptr};
+  const auto t0 = std::chrono::steady_clock::now();
+  state_ = core::decide(s_.decision, in, now, state_, decision_);
+  const auto ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+  decision_time_max_ns_ = std::max<std::int64_t>(decision_time_max_ns_, ns);
+  ++decisions_;
+  last_decision_us_ = now;
+  health_.count("decisions");
+
+  const bool changed = !command_sent_ || !(decision_.command == sent_);
+  if (changed) {
+    health_.count("command_changes");
+    spdlog::info("ssm_monitor: {} ({}: {})", core::to_string(decision_.command.op), trigger, decision_.reason);
+    publish_command(now);
+  } else if (decision_.failsafe && decision_.reason != last_reason_logged_ && log_allowed("failsafe", now)) {
+    spdlog::warn("ssm_monitor: {}", decision_.reason);
+    last_reason_logged_ = decision_.reason;
+  }
+  if (s_.publish_status) {
+    const ssm::ssm_status_t st = to_lcm(decision_, s_.decision.mode, now);
+    lcm_.publish(s_.channels.status, &st);
+  }
+}
+
+void MonitorApp::publish_command(TimeUs now) {
+  core::CommandFields c;
+  c.utime = now;
+  c.seq = ++seq_;
+  c.sender = s_.sender;
+  c.op = decision_.command.op;
+  c.speed_limit_m_s = c.op == core::CommandOp::kSlow ? decision_.command.limit_m_s : 0.0;
+  c.reason = decision_.reason;
+  c.object_id = decision_.object_id;
+  c.robot_circle = decision_.robot_circle;
+  const core::AuthTag tag = core::sign_command(c, s_.key);
+  const ssm::ssm_command_t msg = to_lcm(c, tag);
+  lcm_.publish(s_.channels.command, &msg);
+  last_command_ = std::move(c);
+  sent_ = decision_.command;
+  command_sent_ = true;
+  ++commands_published_;
+  health_.count("commands_published");
+  next_heartbeat_us_ = now + s_.heartbeat_period_us;
+}
+
+void MonitorApp::update_health(TimeUs now) {
+  const auto& a = decision_.ages;
+  health_.set("tracks_age_s", a.tracks_s);
+  health_.set("robot_age_s", a.robot_s);
+  health_.set("occlusion_age_s", a.occlusion_s);
+  health_.set("state", static_cast<double>(decision_.command.op));
+  health_.set("speed_limit_m_s", decision_.command.op == core::CommandOp::kSlow ? decision_.command.limit_m_s : 0.0);
+  health_.set("min_margin_m", decision_.min_margin_m);
+  health_.set("pairs", static_cast<double>(decision_.pairs.size()));
+  health_.set("decision_time_max_us", static_cast<double>(decision_time_max_ns_) / 1000.0);
+  if (decision_.failsafe)
+    health_.set_level(ssm::health_t::LEVEL_WARN, decision_.reason);
+  else
+    health_.set_level(ssm::health_t::LEVEL_OK, core::to_string(decision_.command.op));
+  if (health_.maybe_publish(now)) decision_time_max_ns_ = 0;
+}
+
+}  // namespace ssm::monitor

@@ -1,0 +1,79 @@
+#pragma once
+// The ssm_monitor process logic: TRACKS, ROBOT_CIRCLES and OCCLUSION in; a
+// decision (core::decide) on every new input and on a short timer (so that
+// staleness and the end of a hold time are noticed without input); the signed
+// SSM_COMMAND on every change and as a heartbeat; SSM_STATUS for every
+// decision; HEALTH. Time comes from the Clock; the math is in core/.
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "ssm/common/clock.hpp"
+#include "ssm/common/health.hpp"
+#include "ssm/core/command_auth.hpp"
+#include "ssm/core/monitor_decision.hpp"
+#include "ssm_monitor/monitor_settings.hpp"
+
+namespace ssm::monitor {
+
+class MonitorApp {
+ public:
+  // Decides once (STOP: no input yet) and publishes that STOP at once.
+  MonitorApp(lcm::LCM& lcm, const common::Clock& clock, MonitorSettings settings);
+  MonitorApp(const MonitorApp&) = delete;
+  MonitorApp& operator=(const MonitorApp&) = delete;
+
+  // Waits up to max_wait_ms (less when a timer is due) for LCM messages,
+  // handles them (each one decides), then runs the timers. The main loop.
+  void spin_once(int max_wait_ms);
+  // Timers at the clock's time: decision when none for decision_period,
+  // heartbeat, HEALTH.
+  void tick();
+
+  const core::Decision& decision() const { return decision_; }
+  const core::CommandFields& last_command() const { return last_command_; }
+  std::int64_t commands_published() const { return commands_published_; }
+  std::int64_t decisions() const { return decisions_; }
+  common::HealthReporter& health() { return health_; }
+  const MonitorSettings& settings() const { return s_; }
+
+ private:
+  using TimeUs = core::TimeUs;
+  void on_tracks(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void on_robot(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void on_occlusion(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  // Decides now; publishes the command when op or limit changed, and the status.
+  void decide_now(TimeUs now, const char* trigger);
+  void publish_command(TimeUs now);
+  void update_health(TimeUs now);
+  int wait_ms(TimeUs now, int max_wait_ms) const;
+  bool log_allowed(const std::string& key, TimeUs now);
+
+  lcm::LCM& lcm_;
+  const common::Clock& clock_;
+  MonitorSettings s_;
+  common::HealthReporter health_;
+
+  std::optional<core::TracksInput> tracks_;
+  std::optional<core::RobotInput> robot_;
+  std::optional<core::OcclusionInput> occlusion_;
+
+  core::ReleaseState state_;
+  core::Decision decision_;
+  std::string last_reason_logged_;
+  TimeUs last_decision_us_ = 0;
+  TimeUs next_heartbeat_us_ = 0;
+  std::int64_t seq_ = 0;
+  core::CommandFields last_command_;
+  core::SpeedDecision sent_;         // op and limit of the last command published
+  bool command_sent_ = false;
+  std::int64_t commands_published_ = 0;
+  std::int64_t decisions_ = 0;
+  std::int64_t decision_time_max_ns_ = 0;
+  std::map<std::string, TimeUs> last_log_us_;
+};
+
+}  // namespace ssm::monitor

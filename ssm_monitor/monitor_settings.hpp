@@ -1,0 +1,41 @@
+#pragma once
+// The ssm_monitor configuration file: one `ssm_monitor:` mapping holding the
+// decision keys of core/monitor_config.hpp and the process keys below (schema
+// in ssm_monitor/README.md). Every problem is listed by key path at start-up.
+#include <filesystem>
+#include <string>
+
+#include "ssm/core/command_auth.hpp"
+#include "ssm/core/config.hpp"
+#include "ssm/core/monitor_config.hpp"
+#include "ssm/core/time.hpp"
+
+namespace ssm::monitor {
+
+struct Channels {
+  std::string tracks = "TRACKS";
+  std::string robot_circles = "ROBOT_CIRCLES";
+  std::string occlusion = "OCCLUSION";
+  std::string command = "SSM_COMMAND";
+  std::string status = "SSM_STATUS";
+  std::string health = "HEALTH";
+};
+
+struct MonitorSettings {
+  std::filesystem::path source;
+  core::MonitorConfig decision;
+  Channels channels;
+  std::filesystem::path key_file;
+  core::AuthKey key{};
+  std::string sender = "ssm_monitor";     // ssm_command_t.sender, the bridge's monitor_sender
+  core::DurationUs heartbeat_period_us = 50'000;   // 20 Hz
+  core::DurationUs decision_period_us = 10'000;    // timer decisions between inputs (staleness)
+  double health_rate_hz = 2.0;
+  bool publish_status = true;
+};
+
+// Reads and validates; throws config::ConfigError listing every problem.
+MonitorSettings read_monitor_settings(const YAML::Node& root, const std::filesystem::path& file);
+MonitorSettings load_monitor_settings(const std::filesystem::path& file);
+
+}  // namespace ssm::monitor

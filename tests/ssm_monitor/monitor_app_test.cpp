@@ -1,0 +1,391 @@
+// ssm_monitor app over memq:// with a ManualClock. Expected values by hand from
+// the worked example (static, K_H 2.0, K_R 0.5, T_R 0.41, A 5, C 0.9 -> S 2.15 m):
+//   RESUME needs D >= 2.15 + hysteresis 0.2 = 2.35 m for the hold time (1 s);
+//   SLOW 0.25: S = 2 (0.41 + 0.05) + 0.1025 + 0.00625 + 0.9 = 1.92875 m;
+//   SLOW 0.1:  S = 2 (0.41 + 0.02) + 0.041 + 0.001 + 0.9 = 1.802 m;
+//   even K_R = 0 needs K_H T_R + C = 1.72 m.
+#include <gtest/gtest.h>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <limits>
+#include <vector>
+
+#include "ssm/common/clock.hpp"
+#include "ssm/health_t.hpp"
+#include "ssm_monitor/lcm_convert.hpp"
+#include "ssm_monitor/monitor_app.hpp"
+
+namespace ssm::monitor {
+namespace {
+
+using core::CommandOp;
+using core::TimeUs;
+
+core::AuthKey test_key() {
+  core::AuthKey k{};
+  for (std::size_t i = 0; i < k.size(); ++i) k[i] = static_cast<std::uint8_t>(i * 7 + 1);
+  return k;
+}
+
+MonitorSettings test_settings() {
+  MonitorSettings s;
+  auto& c = s.decision;
+  c.mode = core::SeparationMode::kStatic;
+  c.t_r_s = 0.41;
+  c.a_m_s2 = 5.0;
+  c.c_h_m = 0.5;
+  c.c_r_m = 0.4;
+  c.k_h_static_m_s = 2.0;
+  c.k_sigma = 2.0;
+  c.hysteresis_m = 0.2;
+  c.hold_time_s = 1.0;
+  c.max_future_skew_s = 0.05;
+  c.tracks_timeout_s = 0.3;
+  c.robot_timeout_s = 0.2;
+  c.occlusion_timeout_s = 0.5;
+  c.slow_enabled = true;
+  c.slow_caps_m_s = {0.25, 0.1};
+  c.slow_min_cap_m_s = 0.1;
+  c.degraded_extra_margin_m = 0.3;
+  c.degraded_max_speed_m_s = 0.25;
+  c.occlusion_policy = core::OcclusionPolicy::kIgnore;
+  s.key = test_key();
+  s.sender = "ssm_monitor";
+  return s;
+}
+
+struct Received {
+  std::vector<ssm::ssm_command_t> commands;
+  std::vector<ssm::ssm_status_t> statuses;
+  std::vector<ssm::health_t> health;
+  void on_command(const lcm::ReceiveBuffer*, const std::string&, const ssm::ssm_command_t* m) {
+    commands.push_back(*m);
+  }
+  void on_status(const lcm::ReceiveBuffer*, const std::string&, const ssm::ssm_status_t* m) {
+    statuses.push_back(*m);
+  }
+  void on_health(const lcm::ReceiveBuffer*, const std::string&, const ssm::health_t* m) { health.push_back(*m); }
+};
+
+class MonitorAppTest : public ::testing::Test {
+ protected:
+  lcm::LCM lcm{"memq://"};
+  common::ManualClock clock;
+  Received rx;
+
+  void SetUp() override {
+    ASSERT_TRUE(lcm.good());
+    lcm.subscribe("SSM_COMMAND", &Received::on_command, &rx);
+    lcm.subscribe("SSM_STATUS", &Received::on_status, &rx);
+    lcm.subscribe("HEALTH", &Received::on_health, &rx);
+  }
+  TimeUs now() const { return clock.now_us(); }
+  void drain(MonitorApp& app) {
+    app.spin_once(0);
+    while (lcm.handleTimeout(0) > 0) {}
+  }
+  void publish_robot(TimeUs utime, double speed_m_s = 0.5) {
+    ssm::robot_circles_t m{};
+    m.utime = utime;
+    m.commanded_speed_m_s = speed_m_s;
+    m.speed_override = 1.0;
+    m.motion_state = 0;
+    ssm::robot_circle_t c{};
+    c.name = "tool";
+    c.radius_m = 0.1;
+    m.circles.push_back(c);
+    m.ncircles = 1;
+    lcm.publish("ROBOT_CIRCLES", &m);
+  }
+  // One track at (x, 0) (none when x < 0), radius 0.2, no covariance.
+  void publish_tracks(TimeUs utime, double x_m, int8_t status = ssm::track_list_t::STATUS_OK,
+                      const std::string& channel = "TRACKS") {
+    ssm::track_list_t m{};
+    m.utime = utime;
+    m.tracker_name = "test";
+    m.status = status;
+    m.status_text = status == ssm::track_list_t::STATUS_FAULT ? "scanner left silent" : "";
+    if (x_m >= 0) {
+      ssm::track_t t{};
+      t.id = 7;
+      t.state = ssm::track_t::STATE_CONFIRMED;
+      t.x_m = x_m;
+      t.radius_m = 0.2;
+      t.leg_count = 2;
+      m.tracks.push_back(t);
+    }
+    m.ntracks = static_cast<int32_t>(m.tracks.size());
+    m.nscans = 0;
+    lcm.publish(channel, &m);
+  }
+  // Fresh inputs at the clock's time, then one spin.
+  void step(MonitorApp& app, double x_m, TimeUs advance_us = 0) {
+    clock.advance_us(advance_us);
+    publish_tracks(now(), x_m);  // tracks first: their decision sees a 40 ms old robot sample
+    publish_robot(now());
+    drain(app);
+  }
+  // Runs with fresh inputs every 40 ms for `seconds`.
+  void run_for(MonitorApp& app, double x_m, double seconds) {
+    for (TimeUs t = 0; t < core::s_to_us(seconds); t += 40'000) step(app, x_m, 40'000);
+  }
+  const ssm::ssm_command_t& last_command() const { return rx.commands.back(); }
+  // Brings the monitor to RUN: a clear cell for longer than the hold time.
+  void reach_run(MonitorApp& app) {
+    step(app, -1);
+    run_for(app, -1, 1.1);
+    ASSERT_EQ(last_command().op, ssm::ssm_command_t::OP_RESUME) << last_command().reason;
+  }
+};
+
+bool verifies(const ssm::ssm_command_t& m, const core::AuthKey& key) {
+  std::optional<core::AuthTag> tag;
+  const core::CommandFields f = command_fields(m, tag);
+  return tag && core::tag_matches(f, *tag, key);
+}
+
+TEST_F(MonitorAppTest, StopsAtStartUpUntilEveryInputIsHealthy) {
+  MonitorApp app(lcm, clock, test_settings());
+  while (lcm.handleTimeout(0) > 0) {}
+  ASSERT_EQ(rx.commands.size(), 1u);  // published at construction, before any input
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  EXPECT_NE(last_command().reason.find("start-up"), std::string::npos) << last_command().reason;
+
+  publish_robot(now());
+  drain(app);
+  EXPECT_EQ(app.decision().command.op, CommandOp::kStop);
+  EXPECT_NE(app.decision().reason.find("no tracks"), std::string::npos) << app.decision().reason;
+
+  // Every input healthy and the cell clear: still STOP for the hold time, then RESUME.
+  step(app, -1);
+  EXPECT_EQ(app.decision().command.op, CommandOp::kStop);
+  EXPECT_TRUE(app.decision().holding);
+  run_for(app, -1, 0.96);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  run_for(app, -1, 0.08);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_RESUME) << last_command().reason;
+  EXPECT_TRUE(verifies(last_command(), test_key()));
+  EXPECT_EQ(last_command().sender, "ssm_monitor");
+}
+
+TEST_F(MonitorAppTest, StopsOnAnApproachingTrackAtOnce) {
+  MonitorApp app(lcm, clock, test_settings());
+  reach_run(app);
+  // Walking in at 1 m/s (static mode uses K_H 2.0 regardless): 3.0 m RUN,
+  // 2.0 m SLOW 0.25 (S 1.929), 1.5 m STOP (even K_R = 0 needs 1.72 m).
+  step(app, 3.0, 40'000);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_RESUME);
+  step(app, 2.0, 40'000);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_SLOW);
+  EXPECT_DOUBLE_EQ(last_command().speed_limit_m_s, 0.25);
+  const std::size_t before = rx.commands.size();
+  clock.advance_us(40'000);
+  publish_tracks(now(), 1.5);  // the tracks alone decide: no robot message needed
+  drain(app);
+  ASSERT_GT(rx.commands.size(), before);  // published on the change, not at the next heartbeat
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  publish_robot(now());  // fresh robot sample: no age term in C
+  drain(app);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  EXPECT_EQ(last_command().object_id, 7);
+  EXPECT_EQ(last_command().robot_circle, "tool");
+  EXPECT_TRUE(verifies(last_command(), test_key()));
+  // The status explains it: D 1.5, S at the programmed speed 2.15 and its terms.
+  const auto& st = rx.statuses.back();
+  EXPECT_EQ(st.state, ssm::ssm_status_t::STATE_STOP);
+  ASSERT_EQ(st.npairs, 1);
+  EXPECT_EQ(st.decisive_pair, 0);
+  EXPECT_NEAR(st.pairs[0].distance_m, 1.5, 1e-9);
+  EXPECT_NEAR(st.pairs[0].separation_m, 2.15, 1e-9);
+  EXPECT_NEAR(st.pairs[0].human_term_m, 2.0 * 0.51, 1e-9);
+  EXPECT_NEAR(st.pairs[0].robot_term_m, 0.205, 1e-9);
+  EXPECT_NEAR(st.pairs[0].braking_m, 0.025, 1e-9);
+  EXPECT_NEAR(st.pairs[0].intrusion_m, 0.9, 1e-9);
+  EXPECT_NEAR(st.min_margin_m, 1.5 - 2.15, 1e-9);
+}
+
+TEST_F(MonitorAppTest, ResumesAfterTheRetreatPlusHysteresisAndHold) {
+  MonitorApp app(lcm, clock, test_settings());
+  reach_run(app);
+  step(app, 1.5, 40'000);
+  ASSERT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  // 2.30 m: D > S = 2.15 but not by the 0.2 m hysteresis -> SLOW 0.25 is the
+  // best release (1.929 + 0.2 <= 2.30), after the hold.
+  run_for(app, 2.30, 0.96);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP) << last_command().reason;
+  run_for(app, 2.30, 0.08);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_SLOW) << last_command().reason;
+  // 2.40 m >= 2.35 m: RESUME, again only after a further hold time.
+  run_for(app, 2.40, 0.96);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_SLOW) << last_command().reason;
+  run_for(app, 2.40, 0.08);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_RESUME) << last_command().reason;
+}
+
+TEST_F(MonitorAppTest, StaleTracksStopWithTheReasonOnTheTimer) {
+  MonitorApp app(lcm, clock, test_settings());
+  reach_run(app);
+  const TimeUs last_tracks = now();
+  // Only the robot keeps publishing; no tracks for longer than 0.3 s.
+  for (int i = 0; i < 7; ++i) {
+    clock.advance_us(40'000);
+    publish_robot(now());
+    drain(app);
+  }
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_RESUME);  // 0.28 s: not yet
+  clock.set_us(last_tracks + 300'001 + 20'000);
+  drain(app);  // no input at all: the timer decides
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  EXPECT_NE(last_command().reason.find("tracks stale"), std::string::npos) << last_command().reason;
+  EXPECT_TRUE(verifies(last_command(), test_key()));
+}
+
+TEST_F(MonitorAppTest, StaleRobotAndTrackerFaultStop) {
+  MonitorApp app(lcm, clock, test_settings());
+  reach_run(app);
+  clock.advance_us(40'000);
+  publish_tracks(now(), -1, ssm::track_list_t::STATUS_FAULT);
+  publish_robot(now());
+  drain(app);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  EXPECT_NE(last_command().reason.find("tracker fault: scanner left silent"), std::string::npos)
+      << last_command().reason;
+
+  reach_run(app);
+  for (int i = 0; i < 6; ++i) {
+    clock.advance_us(40'000);
+    publish_tracks(now(), -1);
+    drain(app);
+  }
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  EXPECT_NE(last_command().reason.find("robot circles stale"), std::string::npos) << last_command().reason;
+}
+
+TEST_F(MonitorAppTest, EveryCommandIsSignedWithIncreasingSeq) {
+  MonitorApp app(lcm, clock, test_settings());
+  reach_run(app);
+  step(app, 1.5, 40'000);
+  run_for(app, 5.0, 1.2);
+  ASSERT_GT(rx.commands.size(), 20u);
+  for (std::size_t i = 0; i < rx.commands.size(); ++i) {
+    const auto& m = rx.commands[i];
+    EXPECT_EQ(m.auth_valid, 1);
+    EXPECT_TRUE(verifies(m, test_key())) << "command " << i;
+    if (i > 0) EXPECT_GT(m.seq, rx.commands[i - 1].seq);
+    EXPECT_LE(m.utime, now());
+  }
+  // Altered or signed with another key: the tag no longer matches.
+  ssm::ssm_command_t forged = rx.commands.back();
+  forged.op = ssm::ssm_command_t::OP_RESUME;
+  forged.reason = "resume: trust me";
+  EXPECT_FALSE(verifies(forged, test_key()));
+  core::AuthKey other = test_key();
+  other[0] ^= 1;
+  EXPECT_FALSE(verifies(rx.commands.back(), other));
+  // A restarted monitor continues above the old sequence numbers.
+  const std::int64_t last_seq = rx.commands.back().seq;
+  clock.advance_us(1000);
+  MonitorApp restarted(lcm, clock, test_settings());
+  while (lcm.handleTimeout(0) > 0) {}
+  EXPECT_GT(rx.commands.back().seq, last_seq);
+}
+
+TEST_F(MonitorAppTest, HeartbeatAt20HzWithoutChanges) {
+  MonitorApp app(lcm, clock, test_settings());
+  reach_run(app);
+  const std::size_t before = rx.commands.size();
+  // 2 s in 1 ms steps, inputs at 25 Hz, nothing changes.
+  for (int ms = 1; ms <= 2000; ++ms) {
+    clock.advance_us(1000);
+    if (ms % 40 == 0) {
+      publish_robot(now());
+      publish_tracks(now(), 4.0);
+    }
+    drain(app);
+  }
+  const std::size_t n = rx.commands.size() - before;
+  EXPECT_GE(n, 39u);
+  EXPECT_LE(n, 41u);
+  for (std::size_t i = before + 1; i < rx.commands.size(); ++i) {
+    EXPECT_EQ(rx.commands[i].op, ssm::ssm_command_t::OP_RESUME);
+    const TimeUs gap = rx.commands[i].utime - rx.commands[i - 1].utime;
+    EXPECT_LE(gap, 51'000) << i;
+  }
+}
+
+TEST_F(MonitorAppTest, TracksChannelIsConfigurable) {
+  MonitorSettings s = test_settings();
+  s.channels.tracks = "TRACKS_PCL";
+  MonitorApp app(lcm, clock, s);
+  publish_robot(now());
+  publish_tracks(now(), -1, ssm::track_list_t::STATUS_OK, "TRACKS");  // the other tracker: ignored
+  drain(app);
+  EXPECT_NE(app.decision().reason.find("no tracks"), std::string::npos) << app.decision().reason;
+  publish_tracks(now(), -1, ssm::track_list_t::STATUS_OK, "TRACKS_PCL");
+  drain(app);
+  EXPECT_EQ(app.decision().reason.find("no tracks"), std::string::npos) << app.decision().reason;
+}
+
+TEST_F(MonitorAppTest, OcclusionPolicyNeedsTheMapAtStartUp) {
+  MonitorSettings s = test_settings();
+  s.decision.occlusion_policy = core::OcclusionPolicy::kSlow;
+  MonitorApp app(lcm, clock, s);
+  step(app, -1);
+  EXPECT_NE(app.decision().reason.find("no occlusion map"), std::string::npos) << app.decision().reason;
+  ssm::occlusion_map_t occ{};
+  occ.utime = now();
+  occ.tracker_name = "test";
+  // A hidden 1 m x 1 m region 1.6 m from the robot: an unseen person at its
+  // edge needs K_H T_R + C = 0.82 + 0.5 + 0.4 >= 1.72 m even at K_R 0 -> STOP.
+  ssm::polygon_t p{};
+  p.kind = ssm::polygon_t::KIND_DYNAMIC;
+  p.x_m = {1.6, 2.6, 2.6, 1.6};
+  p.y_m = {-0.5, -0.5, 0.5, 0.5};
+  p.npoints = 4;
+  occ.polygons.push_back(p);
+  occ.npolygons = 1;
+  lcm.publish("OCCLUSION", &occ);
+  drain(app);
+  EXPECT_EQ(app.decision().target.op, CommandOp::kStop);
+  EXPECT_EQ(app.decision().object_id, -1);
+  ASSERT_FALSE(rx.statuses.empty());
+  EXPECT_EQ(rx.statuses.back().pairs.back().object_id, -1);
+}
+
+TEST_F(MonitorAppTest, UndecodableInputIsCountedAndAges) {
+  MonitorApp app(lcm, clock, test_settings());
+  reach_run(app);
+  const char junk[] = "not an LCM message";
+  for (int i = 0; i < 10; ++i) {
+    clock.advance_us(40'000);
+    lcm.publish("TRACKS", junk, sizeof junk);
+    publish_robot(now());
+    drain(app);
+  }
+  EXPECT_EQ(app.health().counter("decode_errors"), 10.0);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);  // the last good tracks went stale
+  EXPECT_NE(last_command().reason.find("tracks stale"), std::string::npos);
+  ASSERT_FALSE(rx.health.empty());
+  EXPECT_EQ(rx.health.back().process, "ssm_monitor");
+}
+
+TEST_F(MonitorAppTest, NaNInATrackStops) {
+  MonitorApp app(lcm, clock, test_settings());
+  reach_run(app);
+  clock.advance_us(40'000);
+  ssm::track_list_t m{};
+  m.utime = now();
+  ssm::track_t t{};
+  t.id = 3;
+  t.x_m = std::numeric_limits<double>::quiet_NaN();
+  m.tracks.push_back(t);
+  m.ntracks = 1;
+  lcm.publish("TRACKS", &m);
+  drain(app);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  EXPECT_NE(last_command().reason.find("non-finite value in track 3"), std::string::npos) << last_command().reason;
+}
+
+}  // namespace
+}  // namespace ssm::monitor
