@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   ssm::common::SystemClock clock;
   ssm::monitor::MonitorApp monitor(lcm, clock, std::move(settings));
   while (!ssm::common::shutdown_requested()) monitor.spin_once(100);
-  spdlog::info("ssm_monitor: shutting down (the bridge stops the robot when the heartbeat ends)");
+  monitor.publish_shutdown_stop();
+  spdlog::info("ssm_monitor: shutting down (sent STOP; the bridge also stops when the heartbeat ends)");
   return 0;
 }

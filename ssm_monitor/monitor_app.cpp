@@ -29,7 +29,7 @@ MonitorApp::MonitorApp(lcm::LCM& lcm, const common::Clock& clock, MonitorSetting
                core::to_string(s_.decision.mode), s_.channels.tracks, s_.channels.robot_circles,
                s_.channels.occlusion, core::to_string(s_.decision.occlusion_policy), s_.sender,
                s_.heartbeat_period_us / 1000);
-  decide_now(now, "start-up");
+  decide_now(now, "init");
 }
 
 // ---------------------------------------------------------------- main loop
@@ -181,6 +181,14 @@ void MonitorApp::publish_command(TimeUs now) {
   ++commands_published_;
   health_.count("commands_published");
   next_heartbeat_us_ = now + s_.heartbeat_period_us;
+}
+
+void MonitorApp::publish_shutdown_stop() {
+  decision_.command = decision_.target = {core::CommandOp::kStop, 0.0};
+  decision_.reason = "stop: ssm_monitor shutting down";
+  decision_.object_id = -1;
+  decision_.robot_circle.clear();
+  publish_command(clock_.now_us());
 }
 
 void MonitorApp::update_health(TimeUs now) {

@@ -32,6 +32,9 @@ class MonitorApp {
   // Timers at the clock's time: decision when none for decision_period,
   // heartbeat, HEALTH.
   void tick();
+  // A last signed STOP (clean shutdown): the bridge stops at once instead of
+  // after its watchdog timeout.
+  void publish_shutdown_stop();
 
   const core::Decision& decision() const { return decision_; }
   const core::CommandFields& last_command() const { return last_command_; }

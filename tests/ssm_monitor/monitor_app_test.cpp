@@ -272,7 +272,9 @@ TEST_F(MonitorAppTest, EveryCommandIsSignedWithIncreasingSeq) {
     const auto& m = rx.commands[i];
     EXPECT_EQ(m.auth_valid, 1);
     EXPECT_TRUE(verifies(m, test_key())) << "command " << i;
-    if (i > 0) EXPECT_GT(m.seq, rx.commands[i - 1].seq);
+    if (i > 0) {
+      EXPECT_GT(m.seq, rx.commands[i - 1].seq);
+    }
     EXPECT_LE(m.utime, now());
   }
   // Altered or signed with another key: the tag no longer matches.

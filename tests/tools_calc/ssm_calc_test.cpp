@@ -17,7 +17,7 @@
 
 namespace {
 
-struct Run {
+struct CalcRun {
   int exit_code = -1;
   std::string out, err;
 };
@@ -38,11 +38,11 @@ std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-Run run(const std::string& args) {
+CalcRun run(const std::string& args) {
   const auto out = temp_dir() / "out.txt", err = temp_dir() / "err.txt";
   const std::string cmd = std::string(SSM_CALC_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
-  Run r;
+  CalcRun r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(out);
   r.err = slurp(err);
@@ -65,13 +65,13 @@ std::string write_csv(const std::string& name, const std::string& text) {
 }
 
 TEST(SsmCalcSeparation, WorkedExample) {
-  const Run r = run("separation --kh 2.0 --kr 0.5 --tr 0.41 --a 5.0 --c 0.9");
+  const CalcRun r = run("separation --kh 2.0 --kr 0.5 --tr 0.41 --a 5.0 --c 0.9");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("S = 2.1500 m"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1.0200 m"), std::string::npos) << r.out;  // K_H (T_R + T_B) = 2 (0.41 + 0.1)
   EXPECT_NE(r.out.find("0.2050 m"), std::string::npos) << r.out;  // K_R T_R
   EXPECT_NE(r.out.find("0.0250 m"), std::string::npos) << r.out;  // B = 0.25 / 10
-  const Run j = run("separation --kh 2.0 --kr 0.5 --tr 0.41 --a 5.0 --c 0.9 --json");
+  const CalcRun j = run("separation --kh 2.0 --kr 0.5 --tr 0.41 --a 5.0 --c 0.9 --json");
   ASSERT_EQ(j.exit_code, 0) << j.err;
   const Json::Value v = parse(j.out);
   EXPECT_NEAR(v["separation_m"].asDouble(), 2.15, 1e-9);
@@ -87,7 +87,7 @@ TEST(SsmCalcSeparation, UsageErrors) {
 }
 
 TEST(SsmCalcDanger, PumaPrincipalMasses) {
-  const Run r = run("danger --mass-matrix 7.7,-0.2,-1.8,-0.2,30,-0.3,-1.8,-0.3,39 --json");
+  const CalcRun r = run("danger --mass-matrix 7.7,-0.2,-1.8,-0.2,30,-0.3,-1.8,-0.3,39 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Json::Value v = parse(r.out);
   ASSERT_EQ(v["principal_masses_kg"].size(), 3u);
@@ -100,7 +100,7 @@ TEST(SsmCalcDanger, PumaPrincipalMasses) {
 }
 
 TEST(SsmCalcDanger, PumaSpeedBoundsAndAdmissibleMasses) {
-  const Run r = run("danger --robot-mass 40 --human-mass 5 --stiffness 250000 --forces 130,660 "
+  const CalcRun r = run("danger --robot-mass 40 --human-mass 5 --stiffness 250000 --forces 130,660 "
                     "--speeds 0.044,0.2 --hic 250 --hic-duration 0.025 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Json::Value v = parse(r.out);
@@ -120,20 +120,20 @@ TEST(SsmCalcDanger, PumaSpeedBoundsAndAdmissibleMasses) {
   EXPECT_NEAR(v["admissible"][0]["iso_max_speed_m_s"].asDouble(), 130.0 / std::sqrt(40.0 * 5.0 / 45.0 * 250000.0),
               1e-6);
   // The text form prints the body-region table by default.
-  const Run t = run("danger --robot-mass 40");
+  const CalcRun t = run("danger --robot-mass 40");
   ASSERT_EQ(t.exit_code, 0) << t.err;
   for (const char* region : {"head", "hand", "arm", "back", "maxilla", "standard"})
     EXPECT_NE(t.out.find(region), std::string::npos) << region;
 }
 
 TEST(SsmCalcDanger, Errors) {
-  const Run both = run("danger --robot-mass 40 --mass-matrix 1,0,0,0,1,0,0,0,1");
+  const CalcRun both = run("danger --robot-mass 40 --mass-matrix 1,0,0,0,1,0,0,0,1");
   EXPECT_EQ(both.exit_code, 1);
   EXPECT_NE(both.err.find("exactly one"), std::string::npos) << both.err;
-  const Run indefinite = run("danger --mass-matrix 1,0,0,0,-1,0,0,0,1");
+  const CalcRun indefinite = run("danger --mass-matrix 1,0,0,0,-1,0,0,0,1");
   EXPECT_EQ(indefinite.exit_code, 1);
   EXPECT_NE(indefinite.err.find("positive definite"), std::string::npos) << indefinite.err;
-  const Run region = run("danger --robot-mass 40 --body-region knee");
+  const CalcRun region = run("danger --robot-mass 40 --body-region knee");
   EXPECT_EQ(region.exit_code, 1);
   EXPECT_NE(region.err.find("knee"), std::string::npos) << region.err;
 }
@@ -161,7 +161,7 @@ std::string synthetic_csv(int sign) {
 
 TEST(SsmCalcTiming, RecoversKnownParametersWithinTheIntervals) {
   for (int sign : {-1, 1}) {
-    const Run r = run("timing --csv " + write_csv("stops.csv", synthetic_csv(sign)));
+    const CalcRun r = run("timing --csv " + write_csv("stops.csv", synthetic_csv(sign)));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const Json::Value v = parse(r.out);
     for (const char* k : {"t_r_s", "t_r_ci_s", "a_m_s2", "a_ci_m_s2", "t_d_s", "t_d_ci_s", "coefficients"})
@@ -192,21 +192,21 @@ TEST(SsmCalcTiming, RecoversKnownParametersWithinTheIntervals) {
 }
 
 TEST(SsmCalcTiming, ClearErrors) {
-  const Run header = run("timing --csv " + write_csv("h.csv", "speed,beam,sensor\n100,1,2\n"));
+  const CalcRun header = run("timing --csv " + write_csv("h.csv", "speed,beam,sensor\n100,1,2\n"));
   EXPECT_EQ(header.exit_code, 1);
   EXPECT_NE(header.err.find("line 1"), std::string::npos) << header.err;
   EXPECT_NE(header.err.find("speed,beam_stop,sensor_stop"), std::string::npos) << header.err;
 
-  const Run cell = run("timing --csv " + write_csv("c.csv", "speed,beam_stop,sensor_stop\n100,1500,1490\n200,abc,1480\n"));
+  const CalcRun cell = run("timing --csv " + write_csv("c.csv", "speed,beam_stop,sensor_stop\n100,1500,1490\n200,abc,1480\n"));
   EXPECT_EQ(cell.exit_code, 1);
   EXPECT_NE(cell.err.find("line 3"), std::string::npos) << cell.err;
   EXPECT_NE(cell.err.find("abc"), std::string::npos) << cell.err;
 
-  const Run cells = run("timing --csv " + write_csv("n.csv", "speed,beam_stop,sensor_stop\n100,1500\n"));
+  const CalcRun cells = run("timing --csv " + write_csv("n.csv", "speed,beam_stop,sensor_stop\n100,1500\n"));
   EXPECT_EQ(cells.exit_code, 1);
   EXPECT_NE(cells.err.find("line 2"), std::string::npos) << cells.err;
 
-  const Run few = run("timing --csv " +
+  const CalcRun few = run("timing --csv " +
                       write_csv("f.csv", "speed,beam_stop,sensor_stop\n100,1500,1490\n200,1480,1460\n300,1450,\n"));
   EXPECT_EQ(few.exit_code, 1);
   EXPECT_NE(few.err.find("too few"), std::string::npos) << few.err;
@@ -219,11 +219,11 @@ TEST(SsmCalcTiming, ClearErrors) {
     const double v = 100.0 * i, beam = 1500.0 - (0.3 * v - v * v / 8000.0);
     s << v << "," << beam << "," << beam - 0.05 * v << "\n";
   }
-  const Run decel = run("timing --csv " + write_csv("d.csv", s.str()));
+  const CalcRun decel = run("timing --csv " + write_csv("d.csv", s.str()));
   EXPECT_EQ(decel.exit_code, 1);
   EXPECT_NE(decel.err.find("deceleration"), std::string::npos) << decel.err;
 
-  const Run missing = run("timing --csv /nonexistent/stops.csv");
+  const CalcRun missing = run("timing --csv /nonexistent/stops.csv");
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.err.find("/nonexistent/stops.csv"), std::string::npos) << missing.err;
 }
