@@ -52,7 +52,10 @@ int MonitorApp::wait_ms(TimeUs now, int max_wait_ms) const {
 void MonitorApp::tick() {
   const TimeUs now = clock_.now_us();
   if (now - last_decision_us_ >= s_.decision_period_us) decide_now(now, "timer");
+  if (last_tick_us_ != 0) tick_gap_max_us_ = std::max(tick_gap_max_us_, now - last_tick_us_);
+  last_tick_us_ = now;
   if (now >= next_heartbeat_us_) {
+    heartbeat_late_max_us_ = std::max(heartbeat_late_max_us_, now - next_heartbeat_us_);
     health_.count("heartbeats");
     publish_command(now);
   }
@@ -205,7 +208,12 @@ void MonitorApp::update_health(TimeUs now) {
     health_.set_level(ssm::health_t::LEVEL_WARN, decision_.reason);
   else
     health_.set_level(ssm::health_t::LEVEL_OK, core::to_string(decision_.command.op));
-  if (health_.maybe_publish(now)) decision_time_max_ns_ = 0;
+  health_.set("heartbeat_late_max_ms", core::us_to_s(heartbeat_late_max_us_) * 1e3);
+  health_.set("loop_gap_max_ms", core::us_to_s(tick_gap_max_us_) * 1e3);
+  if (health_.maybe_publish(now)) {
+    decision_time_max_ns_ = 0;
+    heartbeat_late_max_us_ = tick_gap_max_us_ = 0;
+  }
 }
 
 }  // namespace ssm::monitor

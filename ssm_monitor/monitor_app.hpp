@@ -76,6 +76,9 @@ class MonitorApp {
   std::int64_t commands_published_ = 0;
   std::int64_t decisions_ = 0;
   std::int64_t decision_time_max_ns_ = 0;
+  TimeUs last_tick_us_ = 0;
+  core::DurationUs tick_gap_max_us_ = 0;        // longest time between loop turns (HEALTH)
+  core::DurationUs heartbeat_late_max_us_ = 0;  // heartbeat published this late at most (HEALTH)
   std::map<std::string, TimeUs> last_log_us_;
 };
 

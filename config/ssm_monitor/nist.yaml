@@ -14,7 +14,7 @@ ssm_monitor:
   max_future_skew_s: 0.05      # an input stamped further ahead of now is contradictory
   timeouts:
     tracks_s: 0.5              # the scanners' own latency is ~0.2 s; frames come at 25 Hz
-    robot_s: 0.2
+    robot_s: 0.3               # K_R x age is in C, so a later sample only enlarges S
     occlusion_s: 0.5
   slow:
     enabled: true

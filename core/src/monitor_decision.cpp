@@ -222,8 +222,17 @@ ReleaseState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs no
   out.command = rr.next.in_force;
   out.holding = rr.holding;
   out.hold_remaining_s = rr.hold_remaining_s;
-  if (rr.holding)
+  if (rr.holding) {
     out.reason = fmt("hold %.2f s before release: ", rr.hold_remaining_s) + out.reason;
+  } else if (!(out.command == out.target)) {
+    // Released to the most restrictive target seen during the hold; the less
+    // restrictive one wanted now starts its own hold.
+    out.reason = (out.command.op == CommandOp::kSlow
+                      ? fmt("slow %.3f m/s after the hold (the lowest target during it); now: ",
+                            out.command.limit_m_s)
+                      : std::string("released after the hold to the lowest target during it; now: ")) +
+                 out.reason;
+  }
   return rr.next;
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ssm/common/clock.hpp"
+#include "ssm/core/command_gate.hpp"
 #include "ssm/health_t.hpp"
 #include "ssm_monitor/lcm_convert.hpp"
 #include "ssm_monitor/monitor_app.hpp"
@@ -387,6 +388,43 @@ TEST_F(MonitorAppTest, NaNInATrackStops) {
   drain(app);
   EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
   EXPECT_NE(last_command().reason.find("non-finite value in track 3"), std::string::npos) << last_command().reason;
+}
+
+// The contract with robot_bridge: its CommandGate (same key, monitor_sender
+// "ssm_monitor", 100 ms watchdog) accepts every command the monitor sends,
+// lets the robot move on the monitor's RESUME and SLOW, and stops it when the
+// heartbeat ends.
+TEST_F(MonitorAppTest, TheBridgesGateAcceptsTheMonitorsCommands) {
+  core::GateParams gp;
+  gp.monitor_sender = "ssm_monitor";
+  gp.command_timeout_us = 100'000;
+  core::CommandGate gate(gp, core::CommandAuthenticator(test_key(), core::AuthWindow{}));
+  MonitorApp app(lcm, clock, test_settings());
+  std::size_t fed = 0;
+  const auto feed = [&] {
+    for (; fed < rx.commands.size(); ++fed) {
+      std::optional<core::AuthTag> tag;
+      const core::CommandFields f = command_fields(rx.commands[fed], tag);
+      const core::GateResult r = gate.on_command(f, tag, now());
+      EXPECT_EQ(r.verdict, core::GateVerdict::kAccepted) << fed << ": " << r.reason;
+    }
+  };
+  while (lcm.handleTimeout(0) > 0) {}
+  feed();
+  EXPECT_EQ(gate.command(now()).op, CommandOp::kStop);
+  step(app, -1);
+  for (int i = 0; i < 30; ++i) {
+    step(app, -1, 40'000);
+    feed();
+  }
+  EXPECT_EQ(gate.command(now()).op, CommandOp::kResume);
+  step(app, 2.0, 40'000);
+  feed();
+  EXPECT_EQ(gate.command(now()).op, CommandOp::kSlow);
+  EXPECT_DOUBLE_EQ(gate.command(now()).limit_m_s, 0.25);
+  // The monitor dies: within the watchdog timeout the gate stops.
+  clock.advance_us(101'000);
+  EXPECT_EQ(gate.command(now()).op, CommandOp::kStop);
 }
 
 }  // namespace

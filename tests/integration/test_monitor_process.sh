@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# ssm_monitor as a process over real LCM multicast (inside the private network
+# namespace ctest gives us, see netns_run.sh), with the shipped nist.yaml in
+# static mode and the demo key: monitor_feed publishes a stationary robot
+# circle (programmed 0.5 m/s) and a person walking in at 1 m/s to 1 m and back.
+# Static S at 0.5 m/s = 2 (0.41 + 0.1) + 0.205 + 0.025 + C 1.15 = 2.40 m, slow
+# band down to K_H T_R + C = 1.97 m, so STOP must come at D ~1.9 m, well
+# above the contact threshold C_H + C_R = 1.15 m; RESUME once D >= 2.6 m for 1 s.
+# Checks: every command signed and verifiable, seq increasing, heartbeat gaps
+# <= 100 ms, STOP at start-up, RESUME, STOP in time, RESUME again; SIGTERM ->
+# a final signed STOP and exit 0; a bad config -> exit 2 naming the key.
+set -euo pipefail
+BIN=${SSM_BIN:?set SSM_BIN to build/bin}
+SRC=${SSM_SOURCE:?set SSM_SOURCE to the source root}
+export LCM_DEFAULT_URL='udpm://239.255.76.67:7667?ttl=0'
+work=$(mktemp -d /tmp/ssm_monitor_process.XXXXXX)
+mon=""
+cleanup() {
+  [[ -n "$mon" ]] && kill "$mon" 2>/dev/null || true
+  if [[ "${KEEP:-0}" == 1 ]]; then echo "files kept in $work"; else rm -rf "$work"; fi
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; [[ -f "$work/monitor.err" ]] && tail -20 "$work/monitor.err" >&2; exit 1; }
+
+echo "== 1. a bad config is refused with the key path"
+sed 's/a_m_s2: 5.0/a_m_s2: -5.0/' "$SRC/config/ssm_monitor/nist.yaml" > "$work/bad.yaml"
+set +e
+"$BIN/ssm_monitor" --config "$work/bad.yaml" 2>"$work/bad.err"
+rc=$?
+set -e
+[[ $rc == 2 ]] || fail "bad config: exit $rc, want 2"
+grep -q "ssm_monitor.a_m_s2" "$work/bad.err" || { cat "$work/bad.err" >&2; fail "bad config: no key path"; }
+
+echo "== 2. monitor + scripted inputs"
+"$BIN/ssm_monitor" --config "$SRC/config/ssm_monitor/nist.yaml" --mode static 2>"$work/monitor.err" &
+mon=$!
+sleep 0.3
+kill -0 "$mon" || fail "ssm_monitor died at start"
+"$BIN/monitor_feed" --key "$SRC/config/keys/demo_cell.key" --seconds 14 --max-gap-ms 100 --contact-m 1.15 \
+  | tee "$work/feed.out" || fail "monitor_feed checks failed"
+
+echo "== 3. SIGTERM: a last STOP, exit 0"
+kill -TERM "$mon"
+wait "$mon" || fail "ssm_monitor exited with $?"
+mon=""
+grep -q "shutting down (sent STOP" "$work/monitor.err" || fail "no shutdown STOP"
+echo "PASS"
