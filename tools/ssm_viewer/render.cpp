@@ -33,6 +33,12 @@ void draw_grid(cv::Mat& img, const ViewParams& v) {
              metre ? cv::Scalar(205, 205, 205) : colours::grid, 1);
     if (metre) cv::putText(img, fmt("%.0f", y), world_to_pixel(v, {v.x_min_m, y}) + cv::Point(4, -4), kFont, 0.4, kDark, 1, cv::LINE_AA);
   }
+  // Scale bar: 1 m, bottom left of the map.
+  const cv::Point b0(30, image_size(v).height - 40), b1 = b0 + cv::Point(px_len(v, 1.0), 0);
+  cv::line(img, b0, b1, kBlack, 3);
+  cv::line(img, b0 + cv::Point(0, -6), b0 + cv::Point(0, 6), kBlack, 2);
+  cv::line(img, b1 + cv::Point(0, -6), b1 + cv::Point(0, 6), kBlack, 2);
+  cv::putText(img, "1 m", b0 + cv::Point(px_len(v, 1.0) / 2 - 14, -10), kFont, 0.45, kBlack, 1, cv::LINE_AA);
   cv::putText(img, "x [m]", world_to_pixel(v, {v.x_max_m, v.y_min_m}) + cv::Point(-50, -20), kFont, 0.45, kDark, 1, cv::LINE_AA);
   cv::putText(img, "y [m]", world_to_pixel(v, {v.x_min_m, v.y_max_m}) + cv::Point(25, 16), kFont, 0.45, kDark, 1, cv::LINE_AA);
 }
@@ -107,9 +113,10 @@ void draw_panel(cv::Mat& img, const ViewParams& v, const Scene& s) {
   };
   for (std::size_t i = 0; i < s.scans.size(); ++i)
     key(scanner_colour(s.scans[i].colour_index), "scan " + s.scans[i].scanner_id, true);
-  key(colours::human, "human (body, +2 sigma)", false);
+  key(colours::human, "human (body; dashed +2 sigma)", false);
+  key(colours::human_separation, "human + S (robot centre inside: stop)", false);
   key(colours::robot, "robot circle", false);
-  key(colours::separation, "robot + S (stop if inside)", false);
+  key(colours::separation, "robot + S (human centre inside: stop)", false);
   key(colours::static_occlusion, "occluded (static)", true);
   key(colours::dynamic_occlusion, "occluded (dynamic)", true);
   key(colours::static_object, "background objects", true);
@@ -183,7 +190,8 @@ cv::Mat render_scene(const Scene& s, const ViewParams& v) {
   for (const auto& h : s.humans) {
     const cv::Point c = world_to_pixel(v, h.centre);
     cv::circle(img, c, px_len(v, h.radius_m), colours::human, 2, cv::LINE_AA);
-    if (h.outer_radius_m > h.radius_m) dashed_circle(img, c, px_len(v, h.outer_radius_m), colours::human, 1);
+    if (h.uncertainty_radius_m > h.radius_m) dashed_circle(img, c, px_len(v, h.uncertainty_radius_m), colours::human, 1);
+    if (h.separation_m) cv::circle(img, c, px_len(v, *h.separation_m), colours::human_separation, 2, cv::LINE_AA);
     const cv::Point tip = world_to_pixel(v, {h.centre.x_m + h.velocity.vx_m_s, h.centre.y_m + h.velocity.vy_m_s});
     if (tip != c) cv::arrowedLine(img, c, tip, colours::human, 2, cv::LINE_AA, 0, 0.2);
     cv::putText(img, std::to_string(h.id) + (h.coasting ? "?" : ""), c + cv::Point(px_len(v, h.radius_m) + 3, -4),

@@ -25,6 +25,7 @@ inline const cv::Scalar background{255, 255, 255};
 inline const cv::Scalar grid{228, 228, 228};
 inline const cv::Scalar static_object{120, 120, 120};
 inline const cv::Scalar human{200, 60, 0};
+inline const cv::Scalar human_separation{160, 0, 120};
 inline const cv::Scalar robot{40, 40, 40};
 inline const cv::Scalar separation{0, 140, 255};
 inline const cv::Scalar static_occlusion{0, 215, 255};   // yellow

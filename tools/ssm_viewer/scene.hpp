@@ -22,7 +22,9 @@ struct HumanView {
   core::Point2 centre;
   core::Velocity2 velocity;
   double radius_m = 0.0;        // inner circle: the body
-  double outer_radius_m = 0.0;  // outer circle: body + 2-sigma position uncertainty
+  double uncertainty_radius_m = 0.0;    // dashed: body + 2-sigma position uncertainty
+  std::optional<double> separation_m;   // outer circle: S of this human's closest pair (D is
+                                        // centre to centre: a robot centre inside it -> stop)
   bool coasting = false;
 };
 
@@ -31,6 +33,7 @@ struct RobotCircleView {
   core::Point2 centre;
   double radius_m = 0.0;                  // inner circle: the robot part
   std::optional<double> separation_m;     // outer circle: S of this circle's closest pair
+                                          // (a human centre inside it -> stop)
 };
 
 struct OcclusionView {

@@ -94,8 +94,15 @@ Scene SceneBuilder::scene(core::TimeUs now, core::TimeUs start) const {
       h.centre = {t.x_m, t.y_m};
       h.velocity = {t.vx_m_s, t.vy_m_s};
       h.radius_m = t.radius_m;
-      h.outer_radius_m = t.radius_m + two_sigma_radius_m(t.covariance[0][0], t.covariance[0][1], t.covariance[1][1]);
+      h.uncertainty_radius_m =
+          t.radius_m + two_sigma_radius_m(t.covariance[0][0], t.covariance[0][1], t.covariance[1][1]);
       h.coasting = t.state == ssm::track_t::STATE_COASTING;
+      if (status_ && fresh(status_->utime, now)) {
+        double best = std::numeric_limits<double>::infinity();
+        for (const auto& p : status_->pairs)
+          if (p.object_id == t.id && p.distance_m - p.separation_m < best)
+            best = p.distance_m - p.separation_m, h.separation_m = p.separation_m;
+      }
       s.humans.push_back(h);
     }
     static const char* names[] = {"ok", "degraded", "FAULT"};
