@@ -1,0 +1,147 @@
+#!/usr/bin/env bash
+# ssm_launch (launch_scripts/ssm_launch) with health_beacon processes, inside the
+# private network namespace ctest gives us:
+#   - a broken configuration is refused with every problem named by key path
+#   - start waits for another process's HEALTH, a TCP port and a delay, in order
+#   - status reports running processes, one log file per process
+#   - kill -9 of a respawn:always process -> it comes back (starts 2, crashes 1);
+#     a respawn:never process that dies is reported as crashed
+#   - stop / restart of one process; stop of the cell stops the robot first
+#     (robot_stop command, then the robot process, then the others)
+set -euo pipefail
+BIN=${SSM_BIN:?set SSM_BIN to build/bin}
+SRC=${SSM_SOURCE:?set SSM_SOURCE to the source root}
+export LCM_DEFAULT_URL='udpm://239.255.76.67:7667?ttl=0'
+launch=("$SRC/launch_scripts/ssm_launch")
+work=$(mktemp -d /tmp/ssm_launch_test.XXXXXX)
+cfg=$work/cell.yaml
+cleanup() {
+  "${launch[@]}" -c "$cfg" --set "WORK=$work" stop >/dev/null 2>&1 || true
+  if [[ "${KEEP:-0}" == 1 ]]; then echo "files kept in $work"; else rm -rf "$work"; fi
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+[[ -x $BIN/health_beacon && -x $BIN/ssm_health_wait ]] || { echo "SKIP: health_beacon or ssm_health_wait not built"; exit 0; }
+python3 -c 'import yaml' 2>/dev/null || { echo "SKIP: python3-yaml missing"; exit 0; }
+
+echo "== 1. a broken configuration names every problem"
+cat >"$work/bad.yaml" <<'EOF'
+name: bad
+hosts: {a: local, b: "ssh", c: "netns"}
+processes:
+  - {name: x, host: nowhere, command: health_beacon, respawn: sometimes}
+  - {name: x, command: health_beacon, wait_for: [{tcp: "nohost"}], colour: blue}
+  - {command: health_beacon}
+EOF
+set +e
+out=$("${launch[@]}" -c "$work/bad.yaml" check 2>&1)
+rc=$?
+set -e
+echo "$out"
+[[ $rc == 2 ]] || fail "bad config: exit $rc, want 2"
+for want in "hosts.b:" "hosts.c:" "processes.x.host: 'nowhere'" "processes.x.respawn: 'sometimes'" \
+            "processes.x: duplicate name" "processes.x.wait_for[0].tcp: 'nohost'" "processes[1].colour: unknown key" \
+            "processes[2].name: required"; do
+  grep -qF "$want" <<<"$out" || fail "problem '$want' not reported"
+done
+set +e
+"${launch[@]}" -c "$work/missing.yaml" status >/dev/null 2>&1; [[ $? == 2 ]] || fail "missing config must exit 2"
+set -e
+
+echo "== 2. start the cell"
+cat >"$cfg" <<EOF
+name: launch_test
+run_dir: \${WORK}/run
+bin_dir: $BIN
+hosts:
+  here: local
+robot_stop: [sh, -c, 'date +%s.%N > \${WORK}/robot_stop.t; sleep 0.2']
+processes:
+  - name: alpha
+    host: here
+    command: health_beacon
+    args: [--name, alpha, --rate, "10"]
+    respawn: always
+    respawn_delay_s: 0.2
+  - name: beta
+    command: health_beacon
+    args: [--name, beta, --start-delay-s, "0.5"]
+    env: {SSM_TEST_VAR: "beta"}
+    wait_for: [{health: alpha, instance: alpha, timeout_s: 10}]
+  - name: listener
+    command: python3
+    args: [-c, "import socket,time; s=socket.socket(); s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1); s.bind(('127.0.0.1', 47123)); s.listen(); time.sleep(600)"]
+  - name: gamma
+    command: health_beacon
+    args: [--name, gamma]
+    robot: true
+    wait_for: [{tcp: "127.0.0.1:47123", timeout_s: 10}, {delay_s: 0.3}, {health: beta, instance: beta}]
+  - name: shortlived
+    command: health_beacon
+    args: [--name, short, --exit-after-s, "0.2"]
+    respawn: never
+  - name: dies
+    command: sh
+    args: [-c, "sleep 0.2; kill -9 \$\$"]
+    respawn: never
+EOF
+L=("${launch[@]}" -c "$cfg" --set "WORK=$work")
+"${L[@]}" check
+t0=$(date +%s.%N)
+"${L[@]}" start
+sleep 1.0
+set +e
+"${L[@]}" status
+rc=$?
+set -e
+[[ $rc == 3 ]] || fail "status must exit 3 while some processes are not running (got $rc)"
+st() { { "${L[@]}" status --json || true; } | python3 -c "import json,sys; r={x['name']:x for x in json.load(sys.stdin)}; print(r['$1']$2)"; }
+for p in alpha beta listener gamma; do
+  [[ $(st $p "['state']") == running ]] || fail "$p is not running"
+  [[ -s $work/run/$p.log ]] || fail "no log file for $p"
+done
+[[ $(st shortlived "['state']") == "exited 0" ]] || fail "shortlived: $(st shortlived "['state']"), want exited 0"
+[[ $(st dies "['state']") == "crashed (signal 9)" ]] || fail "dies: $(st dies "['state']"), want crashed (signal 9)"
+grep -q "health_beacon beta started" "$work/run/beta.log" || fail "beta's log does not hold its output"
+# Order: beta only after alpha's HEALTH; gamma after beta's (which starts 0.5 s late).
+python3 - "$work/run" <<'EOF' || fail "wait_for order not respected"
+import json, sys
+s = {n: json.load(open(f"{sys.argv[1]}/{n}.state"))["since"] for n in ("alpha", "beta", "gamma")}
+print("start times after alpha:", {k: round(v - s["alpha"], 2) for k, v in s.items()})
+sys.exit(0 if s["alpha"] < s["beta"] and s["gamma"] - s["beta"] >= 0.5 else 1)
+EOF
+"$BIN/ssm_health_wait" --process health_beacon --instance gamma --timeout-s 3 || fail "no HEALTH from gamma"
+health_out=$("${L[@]}" status --health || true)
+grep "health_beacon/beta" <<<"$health_out" || fail "status --health does not list beta"
+
+echo "== 3. kill -9 alpha: respawned"
+pid=$(st alpha "['pid']")
+kill -9 "$pid"
+sleep 1.0
+[[ $(st alpha "['state']") == running ]] || fail "alpha not respawned"
+[[ $(st alpha "['starts']") == 2 && $(st alpha "['crashes']") == 1 ]] || fail "alpha: want starts 2, crashes 1"
+[[ $(st alpha "['pid']") != "$pid" ]] || fail "alpha has the old pid"
+"$BIN/ssm_health_wait" --process health_beacon --instance alpha --timeout-s 3 || fail "no HEALTH from respawned alpha"
+
+echo "== 4. stop and restart one process"
+"${L[@]}" stop beta
+[[ $(st beta "['state']") == stopped* ]] || fail "beta: $(st beta "['state']") after stop"
+[[ $(st alpha "['state']") == running ]] || fail "stopping beta stopped alpha"
+"${L[@]}" restart beta
+[[ $(st beta "['state']") == running ]] || fail "beta not running after restart"
+
+echo "== 5. stop the cell: robot first"
+"${L[@]}" stop
+for p in alpha beta listener gamma; do
+  [[ $(st $p "['state']") == stopped* ]] || fail "$p: $(st $p "['state']") after stop"
+done
+python3 - "$work" <<'EOF' || fail "the robot was not stopped first"
+import json, sys
+w = sys.argv[1]
+t_stop = float(open(f"{w}/robot_stop.t").read())
+e = {n: json.load(open(f"{w}/run/{n}.state"))["ended_at"] for n in ("alpha", "beta", "listener", "gamma")}
+print("ended after robot_stop:", {k: round(v - t_stop, 2) for k, v in e.items()})
+sys.exit(0 if t_stop < e["gamma"] < min(e["alpha"], e["beta"], e["listener"]) else 1)
+EOF
+pgrep -f "health_beacon --name (alpha|beta|gamma)" && fail "beacons still running after stop"
+echo PASS
