@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
     logger::Replayer replay(lcm, clock, reader, opts);
     spdlog::info("{}: {} events, {:.3f} s; playing {} selected events at speed {}", file, reader.size(),
                  reader.duration_s(), replay.selected(), opts.speed);
+    if (replay.selected() == 0)
+      spdlog::warn("{}: no event on the selected channels in [{}, {}] s (the log lasts {:.3f} s)", file, opts.start_s,
+                   opts.end_s, reader.duration_s());
     while (!common::shutdown_requested()) {
       const auto next = replay.step();
       replay.publish_health();
