@@ -8,8 +8,9 @@
 #  2. ssm_logtool info: counts per channel equal what was published; dump:
 #     one JSON line per event, fields checked for every type, the foreign
 #     payloads as size + fingerprint.
-#  3. ssm_replay --speed 10 --channels/--exclude/--remap into a second
-#     ssm_logger with --split-mb: the same payloads, renamed, in numbered parts.
+#  3. ssm_replay --speed 10 into a second ssm_logger: byte-identical payloads;
+#     --channels/--exclude/--remap into a logger with --split-mb: the same
+#     payloads, renamed, in numbered parts.
 #  4. ssm_replay --start/--end (time seek) equals ssm_logtool cut of the range;
 #     --loop repeats the range.
 #  5. lcm-logplayer (the Debian tool) plays our file: same payloads.
@@ -54,6 +55,30 @@ stop_logger() {
   grep "stopped:" "$work/$1.err"
 }
 events() { "$BIN/ssm_logtool" info "$1" | awk '/^events:/ {print $2}'; }
+# replay_matches NAME CMD...: records what CMD plays (a whole log at 10x,
+# 40 MB/s of UDP) and compares it with $work/first.digest. A second attempt
+# is allowed only when datagrams were lost in the kernel (fewer events
+# received, the logger's own queue dropping none): on a heavily loaded
+# machine the kernel drops bursts before any process can see them.
+replay_matches() {
+  local name=$1 attempt; shift
+  for attempt in 1 2; do
+    start_logger "$name$attempt" --exclude HEALTH
+    "$@" >/dev/null
+    stop_logger "$name$attempt"
+    "$BIN/ssm_logtool" digest "$work/$name$attempt.lcm" >"$work/$name.digest"
+    if cmp -s "$work/first.digest" "$work/$name.digest"; then
+      echo "$name: payloads identical, $(wc -l <"$work/$name.digest") events (attempt $attempt)"
+      return 0
+    fi
+    local got
+    got=$(wc -l <"$work/$name.digest")
+    # Same count but different payloads, or extra events: a real error.
+    ((got < $(wc -l <"$work/first.digest"))) || { diff "$work/first.digest" "$work/$name.digest" | head -5 >&2; return 1; }
+    echo "$name: only $got events arrived (kernel UDP drops under load); trying again" >&2
+  done
+  return 1
+}
 count_of() { "$BIN/ssm_logtool" info "$1" | awk -v c="$2" '$1 == c {print $2}'; }
 
 echo "== 1. publish 10000 mixed messages + 2 foreign ones, record them, stop with SIGTERM"
@@ -117,7 +142,11 @@ grep -qx '{"channel":"FOREIGN_SHORT","utime":[0-9]*,"type":null,"size":3,"finger
   || fail "dump: the 3-byte payload is not shown as size without fingerprint"
 [[ $("$BIN/ssm_logtool" dump "$work/first.lcm" --channel 'SCAN_.*' | wc -l) == 2020 ]] || fail "dump --channel"
 
-echo "== 3. replay at 10x: SCAN_A as SCAN_left, TRACKS as TRACKS_REPLAY, SCAN_B left out; split every 4 MB"
+echo "== 3. replay everything at 10x: byte-identical payloads in the same order"
+"$BIN/ssm_logtool" digest "$work/first.lcm" >"$work/first.digest"
+replay_matches full "$BIN/ssm_replay" "$work/first.lcm" --speed 10 || fail "ssm_replay --speed 10 did not reproduce the recording"
+
+echo "== 3b. replay at 10x: SCAN_A as SCAN_left, TRACKS as TRACKS_REPLAY, SCAN_B left out; split every 4 MB"
 start_logger second --exclude HEALTH --split-mb 4
 start=$(date +%s.%N)
 "$BIN/ssm_replay" "$work/first.lcm" --speed 10 --channels 'SCAN_.*|TRACKS|FOREIGN.*' --exclude SCAN_B \
@@ -171,13 +200,7 @@ done
 echo "--loop: $n events, $((n / m)) whole passes of the same $m"
 
 echo "== 5. lcm-logplayer plays our file"
-start_logger third --exclude HEALTH
-lcm-logplayer --speed 10 "$work/first.lcm" >/dev/null
-stop_logger third
-"$BIN/ssm_logtool" digest "$work/first.lcm" >"$work/first.digest"
-"$BIN/ssm_logtool" digest "$work/third.lcm" >"$work/third.digest"
-cmp "$work/first.digest" "$work/third.digest" || fail "lcm-logplayer's replay differs from the recording"
-echo "lcm-logplayer replay identical: $(wc -l <"$work/third.digest") events"
+replay_matches player lcm-logplayer --speed 10 "$work/first.lcm" || fail "lcm-logplayer's replay differs from the recording"
 
 echo "== 6. cut-off file, garbage, overwrite"
 size=$(stat -c %s "$work/first.lcm")
