@@ -113,14 +113,24 @@ TEST(ColaStream, RandomBytesNeverCrashAndNeverYieldScans) {
   EXPECT_EQ(count_scans(drain(s)), 1);
 }
 
-TEST(ColaStream, ZeroScanFrequencyGivesZeroScanTime) {
+TEST(ColaStream, ZeroScanFrequencyIsMalformed) {
   std::string t = kScan;
   t.replace(t.find("9C4 168"), 7, "0 168");
   ScanStream s;
   s.feed(t);
   const auto evs = drain(s);
-  ASSERT_EQ(count_scans(evs), 1);
-  EXPECT_EQ(std::get<DecodedScan>(evs[0]).scan_time_s, 0.0);
+  EXPECT_EQ(count_scans(evs), 0);
+  EXPECT_EQ(s.counters().malformed, 1u);
+}
+
+TEST(ColaStream, DecodeOfAZeroFrequencyTelegramGivesZeroScanTime) {
+  // decode_scan on a telegram built in code (not parsed): no division by zero.
+  ScanTelegram t;
+  t.scan_frequency = 0;
+  t.channels16.push_back({"DIST1", 1.0f, 0.0f, 0, 2500, {1000}});
+  const auto d = decode_scan(t);
+  ASSERT_TRUE(std::holds_alternative<DecodedScan>(d));
+  EXPECT_EQ(std::get<DecodedScan>(d).scan_time_s, 0.0);
 }
 
 }  // namespace
