@@ -3,7 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <sstream>
 
@@ -25,6 +25,14 @@ std::string seconds(double s) {
   o.precision(2);
   o << std::fixed << s << " s";
   return o.str();
+}
+
+// CPU time of the calling thread (track_list_t.processing_time_us is CPU time:
+// comparable between implementations on a shared machine, unlike wall time).
+std::int64_t thread_cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000 + ts.tv_nsec / 1000;
 }
 
 }  // namespace
@@ -139,7 +147,7 @@ void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, Engin
     return;
   }
   last_frame_stamp_us_ = frame.stamp_us;
-  const auto t0 = std::chrono::steady_clock::now();
+  const std::int64_t t0 = thread_cpu_us();
   const core::FrameOutput& fo = pipeline_.process(frame);
 
   ssm::track_list_t m{};
@@ -170,8 +178,7 @@ void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, Engin
     add_polygons(o, fo.dynamic_occlusion, ssm::polygon_t::KIND_DYNAMIC);
     out.occlusion.push_back(std::move(o));
   }
-  const auto t1 = std::chrono::steady_clock::now();
-  m.processing_time_us = std::chrono::duration_cast<std::chrono::microseconds>(t1 - t0).count();
+  m.processing_time_us = thread_cpu_us() - t0;
   last_processing_us_ = static_cast<double>(m.processing_time_us);
   count("frames");
   if (degraded_) count("frames_degraded");
