@@ -146,6 +146,25 @@ TEST(Retrack, BackgroundFileMustMatchAndTooShortALogCannotGiveOne) {
   EXPECT_THROW(tools::run_retrack(o2), std::runtime_error);
 }
 
+TEST(Retrack, SavedBackgroundFromTheLogGivesTheSameTracksAsAFile) {
+  const fs::path dir = scratch("save");
+  const auto cfg = test::nist_config();
+  write_log(dir / "in.lcm", cfg);
+  auto o = options(dir, "legs", "from_log.lcm");
+  o.save_background = dir / "bg.yaml";
+  tools::run_retrack(o);
+  auto f = options(dir, "legs", "from_file.lcm");
+  f.background_file = dir / "bg.yaml";
+  const auto s = tools::run_retrack(f);
+  EXPECT_NE(s.background_source.find("from file"), std::string::npos) << s.background_source;
+  const auto a = lists_on(dir / "from_log.lcm", "TRACKS"), b = lists_on(dir / "from_file.lcm", "TRACKS");
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].ntracks, b[i].ntracks) << i;
+    for (int j = 0; j < a[i].ntracks; ++j) EXPECT_NEAR(a[i].tracks[j].x_m, b[i].tracks[j].x_m, 1e-6);
+  }
+}
+
 TEST(TrackCompare, BothImplementationsSideBySideOnTheRetrackedLog) {
   const fs::path dir = scratch("cmp");
   const auto cfg = test::nist_config();
