@@ -96,7 +96,7 @@ ssm::ssm_status_t to_lcm(const core::Decision& d, core::SeparationMode mode, cor
   ssm::ssm_status_t s;
   s.utime = utime;
   s.mode = static_cast<int8_t>(mode);
-  s.state = static_cast<int8_t>(d.command.op);  // OP_* and STATE_* differ: mapped below
+  s.state = ssm::ssm_status_t::STATE_STOP;  // OP_* and STATE_* number differently: mapped here
   switch (d.command.op) {
     case core::CommandOp::kResume: s.state = ssm::ssm_status_t::STATE_RUN; break;
     case core::CommandOp::kSlow: s.state = ssm::ssm_status_t::STATE_SLOW; break;

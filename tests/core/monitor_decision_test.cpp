@@ -62,6 +62,33 @@ TEST(MonitorDecision, AnInterruptionRestartsTheHold) {
   EXPECT_EQ(h.step(kT0 + 1'700'000).command.op, CommandOp::kResume);
 }
 
+// STOP -> (2.3 m: SLOW 0.25 wanted) -> (5 m: RESUME wanted) inside one hold:
+// the release goes to the lowest target seen (SLOW 0.25), says so, and RESUME
+// then waits for its own hold.
+TEST(MonitorDecision, ReleaseAfterTheHoldGoesToTheLowestTargetAndSaysSo) {
+  Harness h;
+  h.tracks.tracks = {person(1, 1.0)};
+  EXPECT_EQ(h.step(kT0).command.op, CommandOp::kStop);
+  h.tracks.tracks = {person(1, 2.3)};  // 2.3 - S(0.25) 1.929 >= 0.2, 2.3 - S(0.5) 2.15 < 0.2
+  auto d = h.step(kT0 + 100'000);
+  EXPECT_EQ(d.target.op, CommandOp::kSlow);
+  EXPECT_TRUE(d.holding);
+  h.tracks.tracks = {person(1, 5.0)};
+  d = h.step(kT0 + 600'000);
+  EXPECT_EQ(d.target.op, CommandOp::kResume);
+  EXPECT_EQ(d.command.op, CommandOp::kStop);
+  d = h.step(kT0 + 1'100'000);
+  EXPECT_EQ(d.command.op, CommandOp::kSlow);
+  EXPECT_DOUBLE_EQ(d.command.limit_m_s, 0.25);
+  EXPECT_FALSE(d.holding);
+  EXPECT_EQ(d.reason.rfind("slow 0.250 m/s after the hold", 0), 0u) << d.reason;
+  EXPECT_NE(d.reason.find("now: resume"), std::string::npos) << d.reason;
+  d = h.step(kT0 + 1'200'000);
+  EXPECT_TRUE(d.holding);
+  EXPECT_EQ(d.command.op, CommandOp::kSlow);
+  EXPECT_EQ(h.step(kT0 + 2'200'000).command.op, CommandOp::kResume);
+}
+
 // S at the caps (static, K_H 2): S(0.5) = 2.15, S(0.25) = 1.92875, S(0.1) = 1.802.
 TEST(MonitorDecision, SlowBandCapsThenStops) {
   Harness h;
