@@ -10,7 +10,8 @@
 // verifies, seq increases, the first command is STOP, RESUME comes before the
 // approach, STOP comes while D is still above --contact-m, RESUME comes again
 // after the retreat, and no gap between the utimes (publish times) of
-// consecutive commands exceeds --max-gap-ms.
+// consecutive commands exceeds --max-gap-ms, and at least --min-rate-hz
+// commands per second arrived on average.
 #include <lcm/lcm-cpp.hpp>
 
 #include <CLI/CLI.hpp>
@@ -107,10 +108,11 @@ struct Checker {
 int main(int argc, char** argv) {
   CLI::App app{"monitor_feed: scripted inputs for a running ssm_monitor; checks its commands"};
   std::string key_file;
-  double seconds = 14.0, max_gap_ms = 100.0, contact_m = 1.15;
+  double seconds = 14.0, max_gap_ms = 100.0, contact_m = 1.15, min_rate_hz = 18.0;
   app.add_option("--key", key_file, "HMAC key file of the monitor")->required();
   app.add_option("--seconds", seconds, "how long to run (default 14)");
   app.add_option("--max-gap-ms", max_gap_ms, "largest allowed gap between the utimes of consecutive commands (default 100)");
+  app.add_option("--min-rate-hz", min_rate_hz, "fewest commands per second on average (default 18)");
   app.add_option("--contact-m", contact_m, "the STOP must come while D is above this (default 1.15)");
   CLI11_PARSE(app, argc, argv);
   Checker ck;
@@ -187,5 +189,6 @@ int main(int argc, char** argv) {
   need(ck.stop_in_time, "no STOP while the person was still beyond the contact threshold");
   need(ck.resume_after, "no RESUME after the retreat");
   need(ck.max_gap_ms <= max_gap_ms, "heartbeat gap too long");
+  need(ck.count >= min_rate_hz * seconds, "too few commands (heartbeat rate)");
   return ok ? 0 : 1;
 }
