@@ -57,13 +57,13 @@ struct Inputs {
   OcclusionInput occlusion;
 };
 
-Inputs make_inputs(int humans) {
+Inputs make_inputs(int humans, double near_m = 1.5) {
   Inputs in;
   in.tracks.utime = kNow - 220'000;  // the scanners' latency
   for (int i = 0; i < humans; ++i) {
     TrackInput t;
     t.id = i + 1;
-    const double ang = 0.6 * i, r = 1.5 + 0.35 * i;
+    const double ang = 0.6 * i, r = near_m + 0.35 * i;
     t.position = {r * std::cos(ang), r * std::sin(ang)};
     t.velocity = {-0.8 * std::cos(ang), -0.8 * std::sin(ang) + 0.1};
     t.radius_m = 0.25;
@@ -78,13 +78,15 @@ Inputs make_inputs(int humans) {
     in.robot.circles.push_back({names[k], {0.1 * k - 0.2, -0.03 * k}, {1.0, 0.0}, 0.1 + 0.03 * k});
   in.occlusion.utime = kNow - 220'000;
   // Two hidden regions behind people (dynamic) inside the protected area.
-  in.occlusion.regions.push_back({true, {{1.0, 2.0}, {1.6, 2.0}, {1.6, 2.8}, {1.0, 2.8}}});
-  in.occlusion.regions.push_back({true, {{-1.8, -2.5}, {-1.2, -2.5}, {-1.3, -3.4}}});
+  // (Further out when everyone is far, so that they do not force a stop.)
+  const double dy = near_m > 3.0 ? 1.5 : 0.0;
+  in.occlusion.regions.push_back({true, {{1.0, 2.0 + dy}, {1.6, 2.0 + dy}, {1.6, 2.8 + dy}, {1.0, 2.8 + dy}}});
+  in.occlusion.regions.push_back({true, {{-1.8, -2.5 - dy}, {-1.2, -2.5 - dy}, {-1.3, -3.4 - dy}}});
   return in;
 }
 
-void run(benchmark::State& state, const MonitorConfig& cfg) {
-  const Inputs in = make_inputs(static_cast<int>(state.range(0)));
+void run(benchmark::State& state, const MonitorConfig& cfg, double near_m = 1.5) {
+  const Inputs in = make_inputs(static_cast<int>(state.range(0)), near_m);
   const MonitorInputs mi{&in.tracks, &in.robot, &in.occlusion};
   ReleaseState rs;
   rs.in_force = {CommandOp::kResume, 0.0};
@@ -106,10 +108,16 @@ void BM_DecideDirectional(benchmark::State& s) {
 // As shipped: dynamic, danger index in the status, occlusion policy slow with two regions.
 void BM_DecideNistConfig(benchmark::State& s) { run(s, nist_like(SeparationMode::kDynamic, true, OcclusionPolicy::kSlow)); }
 
+// Everyone far (5 m and more): RESUME, the cheap path.
+void BM_DecideNistConfigClear(benchmark::State& s) {
+  run(s, nist_like(SeparationMode::kDynamic, true, OcclusionPolicy::kSlow), 5.0);
+}
+
 BENCHMARK(BM_DecideStatic)->Arg(10);
 BENCHMARK(BM_DecideDynamic)->Arg(10);
 BENCHMARK(BM_DecideDirectional)->Arg(10);
 BENCHMARK(BM_DecideNistConfig)->Arg(1)->Arg(10);
+BENCHMARK(BM_DecideNistConfigClear)->Arg(10);
 
 }  // namespace
 
