@@ -21,6 +21,9 @@ cleanup() {
 }
 trap cleanup EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# snap: one status snapshot; st NAME FIELD reads it.
+snap() { "${L[@]}" status --json >"$work/status.json" || true; }
+st() { python3 -c "import json,sys; r={x['name']:x for x in json.load(open('$work/status.json'))}; print(r['$1']$2)"; }
 [[ -x $BIN/health_beacon && -x $BIN/ssm_health_wait ]] || { echo "SKIP: health_beacon or ssm_health_wait not built"; exit 0; }
 python3 -c 'import yaml' 2>/dev/null || { echo "SKIP: python3-yaml missing"; exit 0; }
 
@@ -89,13 +92,13 @@ L=("${launch[@]}" -c "$cfg" --set "WORK=$work")
 "${L[@]}" check
 t0=$(date +%s.%N)
 "${L[@]}" start
-sleep 1.0
+sleep 2.0
 set +e
 "${L[@]}" status
 rc=$?
 set -e
 [[ $rc == 3 ]] || fail "status must exit 3 while some processes are not running (got $rc)"
-st() { { "${L[@]}" status --json || true; } | python3 -c "import json,sys; r={x['name']:x for x in json.load(sys.stdin)}; print(r['$1']$2)"; }
+snap
 for p in alpha beta listener gamma; do
   [[ $(st $p "['state']") == running ]] || fail "$p is not running"
   [[ -s $work/run/$p.log ]] || fail "no log file for $p"
@@ -117,7 +120,8 @@ grep "health_beacon/beta" <<<"$health_out" || fail "status --health does not lis
 echo "== 3. kill -9 alpha: respawned"
 pid=$(st alpha "['pid']")
 kill -9 "$pid"
-sleep 1.0
+sleep 2.0
+snap
 [[ $(st alpha "['state']") == running ]] || fail "alpha not respawned"
 [[ $(st alpha "['starts']") == 2 && $(st alpha "['crashes']") == 1 ]] || fail "alpha: want starts 2, crashes 1"
 [[ $(st alpha "['pid']") != "$pid" ]] || fail "alpha has the old pid"
@@ -125,13 +129,17 @@ sleep 1.0
 
 echo "== 4. stop and restart one process"
 "${L[@]}" stop beta
+snap
 [[ $(st beta "['state']") == stopped* ]] || fail "beta: $(st beta "['state']") after stop"
 [[ $(st alpha "['state']") == running ]] || fail "stopping beta stopped alpha"
 "${L[@]}" restart beta
+sleep 1.0
+snap
 [[ $(st beta "['state']") == running ]] || fail "beta not running after restart"
 
 echo "== 5. stop the cell: robot first"
 "${L[@]}" stop
+snap
 for p in alpha beta listener gamma; do
   [[ $(st $p "['state']") == stopped* ]] || fail "$p: $(st $p "['state']") after stop"
 done

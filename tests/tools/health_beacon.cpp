@@ -1,6 +1,8 @@
 // health_beacon: publishes HEALTH at a fixed rate until SIGINT/SIGTERM, so that
 // launch tests have a small real process to wait for, kill and respawn.
-//   health_beacon --name NAME [--rate HZ] [--lcm-url URL] [--start-delay-s S] [--exit-after-s S]
+//   health_beacon --name NAME [--process P] [--rate HZ] [--lcm-url URL] [--start-delay-s S]
+//                 [--exit-after-s S] [--exit-code N]
+// --process lets a test stand in for a pipeline process (its HEALTH carries that name).
 #include <lcm/lcm-cpp.hpp>
 #include <spdlog/spdlog.h>
 
@@ -17,9 +19,12 @@ int main(int argc, char** argv) {
   CLI::App app{"Publishes HEALTH (process health_beacon, instance NAME) until stopped; a launch-test helper."};
   ssm::common::CommonOptions common;
   ssm::common::add_common_options(app, common);
-  std::string name = "beacon";
+  std::string name = "beacon", process = "health_beacon";
+  int exit_code = 0;
   double rate_hz = 10.0, start_delay_s = 0.0, exit_after_s = 0.0;
   app.add_option("--name", name, "instance name published in HEALTH")->capture_default_str();
+  app.add_option("--process", process, "process name published in HEALTH")->capture_default_str();
+  app.add_option("--exit-code", exit_code, "exit status when --exit-after-s ends it")->capture_default_str();
   app.add_option("--rate", rate_hz, "HEALTH rate [Hz]")->capture_default_str()->check(CLI::Range(0.1, 100.0));
   app.add_option("--start-delay-s", start_delay_s, "wait this long before the first HEALTH [s]")
       ->capture_default_str();
@@ -34,13 +39,16 @@ int main(int argc, char** argv) {
     return 1;
   }
   ssm::common::SystemClock clock;
-  ssm::common::HealthReporter health(lcm, "health_beacon", name, rate_hz);
+  ssm::common::HealthReporter health(lcm, process, name, rate_hz);
   const auto t0 = clock.now_us();
   spdlog::info("health_beacon {} started (pid {})", name, static_cast<long>(getpid()));
   while (!ssm::common::shutdown_requested()) {
     const auto now = clock.now_us();
     const double up_s = ssm::core::us_to_s(now - t0);
-    if (exit_after_s > 0 && up_s >= exit_after_s) break;
+    if (exit_after_s > 0 && up_s >= exit_after_s) {
+      spdlog::info("health_beacon {} exiting with {} after {} s", name, exit_code, exit_after_s);
+      return exit_code;
+    }
     if (up_s >= start_delay_s) {
       health.set("uptime_s", up_s);
       health.maybe_publish(now);

@@ -1,0 +1,163 @@
+#!/usr/bin/env bash
+# run_trial.sh SCENARIO OUTDIR [--mode static|dynamic|directional] [--tracker NAME]
+#              [--frames N] [--bin DIR]
+#
+# One simulated trial end to end (SPEC section 12), inside a private network
+# namespace (created here unless already inside one):
+#   1. background: ssm_sim --empty + two scanner_drivers + tracker --record-background
+#   2. trial: ssm_logger, ssm_sim, scanner_drivers, tracker, robot_bridge, ssm_monitor
+#      (launch_scripts/cells/sim_trial.yaml via ssm_launch), for the scenario's duration_s
+#   3. stop everything, the robot first (STOP, then the bridge, then the rest)
+#   4. ssm_report OUTDIR/trial.lcm --out OUTDIR
+# Leaves OUTDIR/trial.lcm, OUTDIR/report.json, OUTDIR/*.png, OUTDIR/background.yaml and
+# one log per process in OUTDIR/processes/{background,trial}/NAME.log.
+# Exit: 0 every event passed and no process crashed; 1 an event failed or a process
+# crashed (or did not start); 2 usage, missing binary or environment problem.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/.." && pwd)
+usage() { sed -n '2,3p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+die() { echo "run_trial.sh: $*" >&2; exit 2; }
+
+[[ $# -ge 2 ]] || usage
+scenario=$1 outdir=$2
+shift 2
+mode="" tracker=legs frames=50 bin=${SSM_BIN:-$root/build/bin}
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --mode) mode=${2:?--mode needs a value}; shift 2 ;;
+    --tracker) tracker=${2:?--tracker needs a value}; shift 2 ;;
+    --frames) frames=${2:?--frames needs a value}; shift 2 ;;
+    --bin) bin=${2:?--bin needs a value}; shift 2 ;;
+    -h|--help) usage ;;
+    *) die "unknown argument '$1'" ;;
+  esac
+done
+[[ -f $scenario ]] || die "scenario '$scenario' not found"
+scenario=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
+mkdir -p "$outdir" || die "cannot create '$outdir'"
+outdir=$(cd "$outdir" && pwd)
+bin=$(cd "$bin" 2>/dev/null && pwd) || die "binary directory '$bin' not found (build first: scripts/build.sh)"
+
+# Private network namespace: LCM multicast stays on this namespace's loopback.
+if [[ "${SSM_IN_NETNS:-}" != 1 ]]; then
+  [[ $(id -u) == 0 ]] || die "needs root for a private network namespace (unshare --net); run as root or inside one with SSM_IN_NETNS=1"
+  exec unshare --net -- env SSM_IN_NETNS=1 bash -c '
+    set -e
+    ip link set lo up
+    ip link set lo multicast on
+    ip route add 224.0.0.0/4 dev lo
+    exec "$@"' run_trial "$0" "$scenario" "$outdir" --tracker "$tracker" --frames "$frames" --bin "$bin" \
+      ${mode:+--mode "$mode"}
+fi
+
+missing=()
+for b in ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_report ssm_health_wait; do
+  [[ -x $bin/$b ]] || missing+=("$b")
+done
+if [[ ${#missing[@]} -gt 0 ]]; then
+  die "missing binaries in $bin: ${missing[*]} (build them: cmake --build build --target ${missing[*]})"
+fi
+python3 -c 'import yaml' 2>/dev/null || die "python3 with PyYAML is needed (apt-get install python3-yaml)"
+
+# The scenario's duration and default mode.
+read -r duration_s scenario_mode < <(python3 - "$scenario" <<'EOF'
+import sys, yaml
+d = yaml.safe_load(open(sys.argv[1]))
+print(float(d["duration_s"]), (d.get("trial") or {}).get("mode", "dynamic"))
+EOF
+) || die "cannot read duration_s from $scenario"
+mode=${mode:-$scenario_mode}
+case $mode in static|dynamic|directional) ;; *) die "--mode '$mode': want static, dynamic or directional" ;; esac
+
+export LCM_DEFAULT_URL='udpm://239.255.76.67:7667?ttl=0'
+launch=("$here/ssm_launch")
+vars=(--set "SCENARIO=$scenario" --set "OUTDIR=$outdir" --set "LCM_URL=$LCM_DEFAULT_URL"
+      --set "MODE=$mode" --set "TRACKER=$tracker" --set "FRAMES=$frames" --set "BIN=$bin")
+bg_cfg=(-c "$here/cells/sim_background.yaml" --set "SCENARIO=$scenario" --set "OUTDIR=$outdir"
+        --set "LCM_URL=$LCM_DEFAULT_URL" --set "FRAMES=$frames" --set "BIN=$bin")
+trial_cfg=(-c "$here/cells/sim_trial.yaml" "${vars[@]}")
+cd "$root"  # relative config paths in the launch files are from the project root
+rm -rf "$outdir/processes" "$outdir/trial.lcm" "$outdir/report.json" "$outdir/background.yaml"
+
+stopped=0
+stop_all() {
+  [[ $stopped == 1 ]] && return 0
+  stopped=1
+  "${launch[@]}" "${trial_cfg[@]}" stop >/dev/null 2>&1 || true
+  "${launch[@]}" "${bg_cfg[@]}" stop >/dev/null 2>&1 || true
+}
+trap stop_all EXIT
+
+echo "== $(basename "$scenario" .yaml): mode $mode, tracker $tracker, ${duration_s} s -> $outdir"
+echo "-- background (empty cell, $frames frames per scanner)"
+if ! "${launch[@]}" "${bg_cfg[@]}" start; then
+  "${launch[@]}" "${bg_cfg[@]}" stop >/dev/null || true
+  echo "run_trial.sh: the background phase did not start; logs in $outdir/processes/background" >&2
+  exit 1
+fi
+if ! "${launch[@]}" "${bg_cfg[@]}" wait tracker_bg --timeout-s 60; then
+  "${launch[@]}" "${bg_cfg[@]}" stop >/dev/null || true
+  echo "run_trial.sh: recording the background failed; see $outdir/processes/background/tracker_bg.log" >&2
+  exit 1
+fi
+"${launch[@]}" "${bg_cfg[@]}" stop >/dev/null
+[[ -s $outdir/background.yaml ]] || { echo "run_trial.sh: no background written" >&2; exit 1; }
+
+echo "-- trial"
+crashed=0
+if ! "${launch[@]}" "${trial_cfg[@]}" start; then
+  echo "run_trial.sh: the pipeline did not start; logs in $outdir/processes/trial" >&2
+  crashed=1
+fi
+
+# Play the scenario: until the sim's clock reaches duration_s (less a margin so that
+# everything is stopped while the sim still runs), watching for crashes.
+sim_since=$({ "${launch[@]}" "${trial_cfg[@]}" status sim --json || true; } | python3 -c \
+  'import json,sys; r=json.load(sys.stdin)[0]; print(r.get("since") or 0)')
+end_at=$(python3 -c "import time; s=float('$sim_since') or time.time(); print(s + $duration_s - 0.3)")
+# Every process must keep running; only the sim may end (exit 0) at the scenario's end.
+not_running() {
+  { "${launch[@]}" "${trial_cfg[@]}" status --json || true; } | python3 -c '
+import json, sys
+bad = [r for r in json.load(sys.stdin) if not r.get("running") and not (r["name"] == "sim" and r.get("state") == "exited 0")]
+for r in bad:
+    print("run_trial.sh: process " + r["name"] + ": " + str(r.get("state")), file=sys.stderr)
+sys.exit(0 if bad else 1)'
+}
+while [[ $crashed == 0 ]] && python3 -c "import time,sys; sys.exit(time.time() >= $end_at)"; do
+  sleep 1
+  if not_running; then
+    echo "run_trial.sh: a process stopped during the trial; stopping the cell" >&2
+    crashed=1
+  fi
+done
+
+echo "-- stop (robot first)"
+"${launch[@]}" "${trial_cfg[@]}" stop
+stopped=1
+status_json=$("${launch[@]}" "${trial_cfg[@]}" status --json || true)
+python3 - "$status_json" <<'EOF' || crashed=1
+import json, sys
+bad = [f"{r['name']}: {r.get('state')} (crashes {r.get('crashes') or 0})" for r in json.loads(sys.argv[1])
+       if (r.get("crashes") or 0) > 0 or not str(r.get("state", "")).startswith(("stopped", "exited 0"))]
+for b in bad:
+    print(f"run_trial.sh: process {b}", file=sys.stderr)
+sys.exit(1 if bad else 0)
+EOF
+
+echo "-- report"
+[[ -s $outdir/trial.lcm ]] || { echo "run_trial.sh: no trial.lcm recorded" >&2; exit 1; }
+report_rc=0
+"$bin/ssm_report" "$outdir/trial.lcm" --out "$outdir" || report_rc=$?
+[[ -f $outdir/report.json ]] || { echo "run_trial.sh: ssm_report wrote no report.json" >&2; exit 1; }
+echo "report: $outdir/report.json; plots: $outdir/*.png; logs: $outdir/processes/"
+if [[ $crashed == 1 ]]; then
+  echo "run_trial.sh: FAIL: a process crashed or did not start (logs in $outdir/processes/trial)" >&2
+  exit 1
+fi
+if [[ $report_rc != 0 ]]; then
+  echo "run_trial.sh: FAIL: ssm_report exit $report_rc (an event failed or the log is unusable)" >&2
+  exit 1
+fi
+echo "PASS"
