@@ -115,7 +115,7 @@ fi
 # everything is stopped while the sim still runs), watching for crashes.
 sim_since=$({ "${launch[@]}" "${trial_cfg[@]}" status sim --json || true; } | python3 -c \
   'import json,sys; r=json.load(sys.stdin)[0]; print(r.get("since") or 0)')
-end_at=$(python3 -c "import time; s=float('$sim_since') or time.time(); print(s + $duration_s - 0.3)")
+end_at=$(python3 -c "import time; s=float('$sim_since') or time.time(); print(s + $duration_s - 0.5)")
 # Every process must keep running; only the sim may end (exit 0) at the scenario's end.
 not_running() {
   { "${launch[@]}" "${trial_cfg[@]}" status --json || true; } | python3 -c '
@@ -125,7 +125,15 @@ for r in bad:
     print("run_trial.sh: process " + r["name"] + ": " + str(r.get("state")), file=sys.stderr)
 sys.exit(0 if bad else 1)'
 }
-while [[ $crashed == 0 ]] && python3 -c "import time,sys; sys.exit(time.time() >= $end_at)"; do
+# remaining: seconds to end_at (the checks take a while on a loaded machine: stop
+# checking 2.5 s before the end and sleep the rest exactly).
+remaining() { python3 -c "import time; print(max(0.0, $end_at - time.time()))"; }
+while [[ $crashed == 0 ]]; do
+  left=$(remaining)
+  if python3 -c "import sys; sys.exit(not $left < 2.5)"; then
+    sleep "$left"
+    break
+  fi
   sleep 1
   if not_running; then
     echo "run_trial.sh: a process stopped during the trial; stopping the cell" >&2
