@@ -1,15 +1,15 @@
 # Three network namespaces as three "lab machines" (tests/integration/test_multihost.sh
-# creates ssm_m1..3 joined by a bridge, multicast routed on each veth, ttl=1):
+# creates NS1..NS3 joined by a bridge, multicast routed on each veth, ttl=1):
 # m1 runs the sim and the scanner drivers, m2 the tracker and the logger, m3 the
-# monitor and the bridge. Variables: SCENARIO OUTDIR BIN MODE
+# monitor and the bridge. Variables: SCENARIO OUTDIR BIN MODE NS
 name: netns_three_machines
 lcm_url: udpm://239.255.76.67:7667?ttl=1
 run_dir: ${OUTDIR}/processes
 bin_dir: ${BIN}
 hosts:
-  m1: netns ssm_m1        # 10.77.0.1
-  m2: netns ssm_m2        # 10.77.0.2
-  m3: netns ssm_m3        # 10.77.0.3
+  m1: netns ${NS}1        # 10.77.0.1
+  m2: netns ${NS}2        # 10.77.0.2
+  m3: netns ${NS}3        # 10.77.0.3
 processes:
   - {name: logger, host: m2, command: ssm_logger, args: [-o, "${OUTDIR}/trial.lcm"]}
   - name: sim
