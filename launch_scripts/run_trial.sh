@@ -120,7 +120,12 @@ end_at=$(python3 -c "import time; s=float('$sim_since') or time.time(); print(s 
 not_running() {
   { "${launch[@]}" "${trial_cfg[@]}" status --json || true; } | python3 -c '
 import json, sys
-bad = [r for r in json.load(sys.stdin) if not r.get("running") and not (r["name"] == "sim" and r.get("state") == "exited 0")]
+try:
+    rows = json.load(sys.stdin)
+except ValueError as e:
+    print("run_trial.sh: cannot read the status: " + str(e), file=sys.stderr)
+    sys.exit(2)
+bad = [r for r in rows if not r.get("running") and not (r["name"] == "sim" and r.get("state") == "exited 0")]
 for r in bad:
     print("run_trial.sh: process " + r["name"] + ": " + str(r.get("state")), file=sys.stderr)
 sys.exit(0 if bad else 1)'
@@ -135,9 +140,16 @@ while [[ $crashed == 0 ]]; do
     break
   fi
   sleep 1
-  if not_running; then
+  rc=0
+  not_running || rc=$?
+  if [[ $rc == 0 ]]; then
     echo "run_trial.sh: a process stopped during the trial; stopping the cell" >&2
     crashed=1
+  elif [[ $rc == 2 ]]; then  # status unreadable: three times in a row counts as a failure
+    unreadable=$((${unreadable:-0} + 1))
+    [[ $unreadable -ge 3 ]] && { echo "run_trial.sh: status unreadable; stopping the cell" >&2; crashed=1; }
+  else
+    unreadable=0
   fi
 done
 

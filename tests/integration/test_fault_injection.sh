@@ -61,7 +61,7 @@ echo "== trial with kills"
 sleep 6   # everything up, the robot moving
 kills=$work/kills.txt
 : >"$kills"
-pid_of() { "${L[@]}" status "$1" --json | python3 -c 'import json,sys; print(json.load(sys.stdin)[0]["pid"] or "")'; }
+pid_of() { { "${L[@]}" status "$1" --json || true; } | python3 -c 'import json,sys; print(json.load(sys.stdin)[0]["pid"] or "")'; }
 for p in driver_left tracker monitor bridge; do
   pid=$(pid_of "$p")
   [[ -n $pid ]] || fail "$p is not running before its kill"
