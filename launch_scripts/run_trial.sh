@@ -5,8 +5,8 @@
 # One simulated trial end to end (SPEC section 12), inside a private network
 # namespace (created here unless already inside one):
 #   1. background: ssm_sim --empty + two scanner_drivers + tracker --record-background
-#   2. trial: ssm_logger, ssm_sim, scanner_drivers, tracker, robot_bridge, ssm_monitor
-#      (launch_scripts/cells/sim_trial.yaml via ssm_launch), for the scenario's duration_s
+#   2. trial: ssm_logger, tracker, ssm_monitor, ssm_sim, scanner_drivers, robot_bridge
+#      (launch_scripts/cells/sim_trial.yaml via ssm_launch), for the scenario's duration_s less 2 s
 #   3. stop everything, the robot first (STOP, then the bridge, then the rest)
 #   4. ssm_report OUTDIR/trial.lcm --out OUTDIR
 # Leaves OUTDIR/trial.lcm, OUTDIR/report.json, OUTDIR/*.png, OUTDIR/background.yaml and
@@ -115,7 +115,7 @@ fi
 # everything is stopped while the sim still runs), watching for crashes.
 sim_since=$({ "${launch[@]}" "${trial_cfg[@]}" status sim --json || true; } | python3 -c \
   'import json,sys; r=json.load(sys.stdin)[0]; print(r.get("since") or 0)')
-end_at=$(python3 -c "import time; s=float('$sim_since') or time.time(); print(s + $duration_s - 0.5)")
+end_at=$(python3 -c "import time; s=float('$sim_since') or time.time(); print(s + $duration_s - 2.0)")
 # Every process must keep running; only the sim may end (exit 0) at the scenario's end.
 not_running() {
   { "${launch[@]}" "${trial_cfg[@]}" status --json || true; } | python3 -c '
