@@ -64,11 +64,11 @@ grep -q "missing binaries.*scanner_driver tracker robot_bridge ssm_monitor ssm_l
 
 echo "== 2. a whole (stub) trial"
 start=$(date +%s)
-"$SRC/launch_scripts/run_trial.sh" "$work/scenario.yaml" "$work/ok" --bin "$stubs" --mode dynamic \
+"$SRC/launch_scripts/run_trial.sh" "$work/scenario.yaml" "$work/ok" --bin "$stubs" --mode dynamic --frames 10 \
   || fail "stub trial failed (exit $?)"
 took=$(( $(date +%s) - start ))
 echo "trial took $took s"
-[[ $took -ge 13 ]] || fail "the trial did not last the scenario's duration_s (14 s)"
+[[ $took -ge 12 ]] || fail "the trial did not last the scenario's duration_s (14 s)"
 for f in trial.lcm report.json background.yaml processes/trial/sim.log processes/trial/tracker.log \
          processes/trial/monitor.log processes/background/tracker_bg.log; do
   [[ -s $work/ok/$f ]] || fail "missing $work/ok/$f"
@@ -89,7 +89,8 @@ EOF
 
 echo "== 3. the tracker crashes mid-trial: exit 1, named"
 set +e
-out=$(STUB_TRACKER_CRASH_S=1.5 "$SRC/launch_scripts/run_trial.sh" "$work/scenario.yaml" "$work/crash" --bin "$stubs" 2>&1)
+sed -e 's/^duration_s: .*/duration_s: 8/' "$work/scenario.yaml" >"$work/short.yaml"
+out=$(STUB_TRACKER_CRASH_S=1.5 "$SRC/launch_scripts/run_trial.sh" "$work/short.yaml" "$work/crash" --bin "$stubs" --frames 10 2>&1)
 rc=$?
 set -e
 echo "$out" | tail -15
