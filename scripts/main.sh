@@ -1,14 +1,10 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, then runs the simulated NIST
-# trials (launch_scripts/run_all_trials.sh) and prints where the reports and
-# plots are. Until the full pipeline exists it runs the logger demo instead and
-# says so.
+# trials (launch_scripts/run_all_trials.sh: one private network namespace per
+# trial) and prints one table with where the reports, plots and video are.
+# Arguments go to run_all_trials.sh (OUTDIR, --tracker, --mode, --scenarios).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 scripts/build.sh
-if [[ -x launch_scripts/run_all_trials.sh ]]; then
-  exec launch_scripts/run_all_trials.sh "$@"
-fi
-echo "NOTE: the simulated NIST trials are not in this build yet; running the logger demo instead."
-exec launch_scripts/demo_logger.sh "$@"
+exec launch_scripts/run_all_trials.sh "$@"
