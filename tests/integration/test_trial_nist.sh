@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# One simulated NIST trial end to end with the real pipeline (issue 5's
+# integration test, issue 6's trial in CI): launch_scripts/run_trial.sh on
+# nist_dynamic_1.0 shortened to its first two approaches (26 s): ssm_sim, two
+# scanner_drivers, tracker (legs), robot_bridge, ssm_monitor (dynamic), ssm_logger,
+# ssm_report. Expected: the runner exits 0; two approach events, no failure, no
+# contact; the monitor STOPs for the mannequin (an "object" reason) while it is
+# still outside the contact threshold, and lets the robot move again (signed
+# RESUME or SLOW) after it retreats, so the robot travels.
+set -euo pipefail
+BIN=${SSM_BIN:?set SSM_BIN to build/bin}
+SRC=${SSM_SOURCE:?set SSM_SOURCE to the source root}
+for b in ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_report ssm_logtool; do
+  [[ -x $BIN/$b ]] || { echo "FAIL: $b not built" >&2; exit 1; }
+done
+work=$(mktemp -d /tmp/ssm_trial_nist.XXXXXX)
+cleanup() { if [[ "${KEEP:-0}" == 1 ]]; then echo "files kept in $work"; else rm -rf "$work"; fi; }
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+sed -e 's/^duration_s: .*/duration_s: 26/' -e 's/^name: .*/name: nist_dynamic_1.0_short/' \
+  -e "s|model: ../robots/rail7.yaml|model: $SRC/config/robots/rail7.yaml|" \
+  "$SRC/config/scenarios/nist_dynamic_1.0.yaml" >"$work/scenario.yaml"
+grep -q "^duration_s: 26" "$work/scenario.yaml" || fail "could not shorten the scenario"
+
+cd "$SRC"
+launch_scripts/run_trial.sh "$work/scenario.yaml" "$work/out" --bin "$BIN" >"$work/run.log" 2>&1 ||
+  { tail -40 "$work/run.log"; fail "run_trial.sh exited $?"; }
+[[ -f $work/out/report.json && -f $work/out/trial.lcm ]] || fail "no report.json / trial.lcm"
+ls "$work"/out/*.png >/dev/null || fail "no plots"
+
+"$BIN/ssm_logtool" dump "$work/out/trial.lcm" --channel SSM_COMMAND >"$work/commands.jsonl"
+python3 - "$work/out/report.json" "$work/commands.jsonl" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1])); s = r["summary"]
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok: sys.exit(1)
+check(s["events"] == 2, f"two approach events (got {s['events']})")
+check(s["failures"] == 0 and s["contacts"] == 0, f"no failure, no contact ({s['failures']}, {s['contacts']})")
+for e in r["events"]:
+    check(e["stopped_before_contact"] and e["min_distance_m"] < e["contact_threshold_m"] + 0.5,
+          f"event at {e['t_start_s']:.1f} s: stopped before contact, min distance {e['min_distance_m']:.2f} m")
+check(s["robot_travel_m"] > 0.3, f"robot travels between approaches ({s['robot_travel_m']:.2f} m)")
+ops = [json.loads(l)["msg"] for l in open(sys.argv[2])]
+stop_obj = [i for i, m in enumerate(ops) if m["op"] == 2 and "object" in m["reason"]]
+check(len(stop_obj) > 0, "a STOP decided by the tracked mannequin")
+later_go = [m for m in ops[stop_obj[0]:] if m["op"] in (0, 1) and m["auth_valid"]]
+check(len(later_go) > 0, "a signed RESUME/SLOW after it")
+PY
+echo PASS
