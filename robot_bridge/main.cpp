@@ -16,6 +16,12 @@ int main(int argc, char** argv) {
   app.add_option("--cell", cell_file,
                  "cell config or scenario file: use its robot.model (resolved next to that file) instead of the "
                  "config's robot model");
+  std::string controller_host;
+  app.add_option("--controller-host", controller_host,
+                 "controller address instead of the config's controller.host (a cell across machines)");
+  int controller_port = 0;
+  app.add_option("--controller-port", controller_port, "controller TCP port instead of the config's controller.port")
+      ->check(CLI::Range(1, 65535));
   ssm::common::CommonOptions opts;
   ssm::common::add_common_options(app, opts);
   CLI11_PARSE(app, argc, argv);
@@ -25,6 +31,8 @@ int main(int argc, char** argv) {
   try {
     config = ssm::robot_bridge::load_bridge_config(config_file);
     if (!cell_file.empty()) ssm::robot_bridge::override_robot_model(config, cell_file);
+    if (!controller_host.empty()) config.controller_host = controller_host;
+    if (controller_port != 0) config.controller_port = controller_port;
   } catch (const std::exception& e) {
     spdlog::critical("{}", e.what());
     return 2;

@@ -36,7 +36,7 @@ processes:
     host: m3
     command: robot_bridge
     robot: true
-    args: [--config, config/robot_bridge/sim.yaml, --cell, "${SCENARIO}"]
+    args: [--config, config/robot_bridge/sim.yaml, --cell, "${SCENARIO}", --controller-host, 10.77.0.1]
     wait_for: [{tcp: "10.77.0.1:30002", timeout_s: 10}]
   - name: monitor
     host: m3

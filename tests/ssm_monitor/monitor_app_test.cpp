@@ -16,6 +16,7 @@
 #include "ssm/health_t.hpp"
 #include "ssm_monitor/lcm_convert.hpp"
 #include "ssm_monitor/monitor_app.hpp"
+#include "../core/monitor_test_util.hpp"
 
 namespace ssm::monitor {
 namespace {
@@ -29,28 +30,10 @@ core::AuthKey test_key() {
   return k;
 }
 
+// The core tests' worked-example configuration, so both test the same numbers.
 MonitorSettings test_settings() {
   MonitorSettings s;
-  auto& c = s.decision;
-  c.mode = core::SeparationMode::kStatic;
-  c.t_r_s = 0.41;
-  c.a_m_s2 = 5.0;
-  c.c_h_m = 0.5;
-  c.c_r_m = 0.4;
-  c.k_h_static_m_s = 2.0;
-  c.k_sigma = 2.0;
-  c.hysteresis_m = 0.2;
-  c.hold_time_s = 1.0;
-  c.max_future_skew_s = 0.05;
-  c.tracks_timeout_s = 0.3;
-  c.robot_timeout_s = 0.2;
-  c.occlusion_timeout_s = 0.5;
-  c.slow_enabled = true;
-  c.slow_caps_m_s = {0.25, 0.1};
-  c.slow_min_cap_m_s = 0.1;
-  c.degraded_extra_margin_m = 0.3;
-  c.degraded_max_speed_m_s = 0.25;
-  c.occlusion_policy = core::OcclusionPolicy::kIgnore;
+  s.decision = core::testing::worked_example_config();
   s.key = test_key();
   s.sender = "ssm_monitor";
   return s;

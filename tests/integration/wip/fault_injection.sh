@@ -27,7 +27,10 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 
 sed -e 's/^duration_s: .*/duration_s: 45/' -e 's/^name: .*/name: fault_injection/' \
   -e "s|model: ../robots/rail7.yaml|model: $SRC/config/robots/rail7.yaml|" \
+  -e 's/path: \[{t: 0, x: -1.0, y: 1.5}\]/path: [{t: 0, x: 0.0, y: 4.2}]/' \
   "$SRC/config/scenarios/test_standing.yaml" >"$work/scenario.yaml"
+# The mannequin stands far from the rail (4.2 m), so the robot runs freely until a kill.
+grep -q "x: 0.0, y: 4.2" "$work/scenario.yaml" || fail "could not move the mannequin away"
 # The trial cell with respawn for the pipeline processes.
 python3 - "$SRC/launch_scripts/cells/sim_trial.yaml" "$work/cell.yaml" <<'EOF'
 import sys, yaml

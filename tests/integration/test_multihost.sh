@@ -80,7 +80,8 @@ echo "== background (m1: sim --empty + drivers, m2: tracker --record-background)
 sed -e 's/^duration_s: .*/duration_s: 15/' -e "s|model: ../robots/rail7.yaml|model: $SRC/config/robots/rail7.yaml|" \
   "$SRC/config/scenarios/test_standing.yaml" >"$work/scenario.yaml"
 cd "$SRC"
-inns() { local n=$1; shift; ip netns exec "${NS}$n" env LCM_DEFAULT_URL="$URL" "$@"; }
+# exec: the background job's pid is the process itself, so that kill stops it.
+inns() { local n=$1; shift; exec ip netns exec "${NS}$n" env LCM_DEFAULT_URL="$URL" "$@"; }
 inns 1 "$BIN/ssm_sim" --scenario "$work/scenario.yaml" --empty --bind 0.0.0.0 >"$work/bg_sim.log" 2>&1 &
 bgpids+=($!)
 sleep 1
@@ -101,6 +102,7 @@ L=("$SRC/launch_scripts/ssm_launch" -c "$SRC/launch_scripts/cells/netns_three_ma
 "${L[@]}" start || fail "the cell did not start"
 sleep 13
 "${L[@]}" stop
+if grep -l "ended: exit [1-9]" "$work"/processes/*.log; then fail "a process of the cell crashed (logs above)"; fi
 "$BIN/ssm_logtool" info "$work/trial.lcm" | tee "$work/info.txt"
 for ch in SCAN_left SCAN_right TRACKS OCCLUSION ROBOT_STATE ROBOT_CIRCLES SSM_COMMAND SSM_STATUS GROUND_TRUTH HEALTH; do
   grep -qE "^$ch " "$work/info.txt" || fail "channel $ch missing from the log recorded on m2"
