@@ -29,6 +29,33 @@ bool segment_touches_polygon(Point2 a, Point2 b, const Polygon& poly) {
   return false;
 }
 
+// Interior point: the mean of three consecutive vertices at a convex corner
+// (SPEC 9), taken at the corner whose triangle is largest. Any corner would do
+// for an exact graph, but the graph's edges are shrunk chords while the range
+// test uses every beam: a tiny corner (two echoes on a leg) puts its mean in the
+// centimetre between chord and echoes, and a whole face in front of a person
+// would be called hidden. The largest corner's mean lies well inside the face.
+Point2 interior_point(const Polygon& poly) {
+  const std::size_t m = poly.size();
+  std::vector<std::pair<double, std::size_t>> corners;   // (triangle area, corner)
+  corners.reserve(m);
+  for (std::size_t i = 0; i < m; ++i) {
+    const Point2 a = poly[(i + m - 1) % m], b = poly[i], c = poly[(i + 1) % m];
+    const double twice_area = cross(b - a, c - b);
+    if (twice_area > 1e-12) corners.emplace_back(twice_area, i);
+  }
+  // Ties go to the first corner in the face's order: deterministic output.
+  std::stable_sort(corners.begin(), corners.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [area, i] : corners) {
+    const Point2 p = (1.0 / 3.0) * (poly[(i + m - 1) % m] + poly[i] + poly[(i + 1) % m]);
+    if (contains(poly, p)) return p;   // a reflex vertex can reach into the triangle
+  }
+  Point2 c{};
+  for (const auto& p : poly) c = c + p;
+  return (1.0 / static_cast<double>(m)) * c;
+}
+
 double range_or_max(float r, const ScannerConfig& s) {
   return is_echo(r, s) ? static_cast<double>(r) : s.range_max_m;
 }
@@ -197,23 +224,7 @@ std::vector<Face> find_faces(const Graph& g) {
       std::rotate(cycle.begin(), cycle.begin() + shift, cycle.end());
       std::rotate(poly.begin(), poly.begin() + shift, poly.end());
       Face f{cycle, poly, {}};
-      // Interior point: mean of three consecutive vertices at a convex corner.
-      bool found = false;
-      const std::size_t m = poly.size();
-      for (std::size_t i = 0; i < m && !found; ++i) {
-        const Point2 a = poly[(i + m - 1) % m], b = poly[i], c = poly[(i + 1) % m];
-        if (cross(b - a, c - b) <= 1e-12) continue;
-        const Point2 p = (1.0 / 3.0) * (a + b + c);
-        if (contains(poly, p)) {
-          f.interior = p;
-          found = true;
-        }
-      }
-      if (!found) {
-        Point2 c{};
-        for (const auto& p : poly) c = c + p;
-        f.interior = (1.0 / static_cast<double>(m)) * c;
-      }
+      f.interior = interior_point(poly);
       faces.push_back(std::move(f));
     }
   return faces;

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tracker_test_cell.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -183,4 +185,52 @@ TEST(OcclusionGraph, ShrinkMergesEqualRangesAndFarPointsOutsideTheArea) {
   for (const auto& e : far.edges) poly.push_back(far.nodes[e.first]);
   for (Point2 c : {Point2{0.99, -0.99}, Point2{0.99, 0.99}, Point2{0.5, 0}})
     EXPECT_TRUE(contains(poly, c)) << c.x_m << "," << c.y_m;
+}
+
+// The NIST cell (scanners at (-+2.3, 0) facing each other, conveyor legs at
+// x 0.8/1.6, y 1.5/2.1) with a person at (0, 4): legs of radius 0.06 at
+// (-0.1, 4) and (0.1, 4). Hand-derived: the left scanner's ray past the left
+// leg, (-2.3,0) + t (2.2, 4), and the right scanner's ray past the right leg,
+// (2.3,0) + t (-2.2, 4), cross at (0, 4.18): hidden from both. The floor in
+// front of the person, e.g. (0, 3.6), (0.3, 3.0), (-0.3, 3.3), is seen by the
+// left scanner (the person is farther along those bearings, nothing nearer).
+// Regression: the face in front of the person is bounded by shrunk chords
+// across the legs; its mean at a two-echo corner on a leg lay behind the
+// echoes and the whole 1.1 m2 face was called hidden.
+TEST(OcclusionNist, PersonInFrontOfTheConveyorHidesOnlyWhatIsBehindThem) {
+  const auto cell = ssm::test::nist_cell();
+  SynthScene people;
+  add_person(people, {0.0, 4.0}, -std::numbers::pi / 2);
+  const auto frame = ssm::test::synth_frame(cell, people, 0);
+  const auto empty = ssm::test::synth_frame(cell, {}, 0);
+  std::vector<ScanProjector> proj;
+  for (const auto& s : cell.scanners) proj.emplace_back(s);
+  std::vector<ScannerView> now, bg;
+  for (std::size_t i = 0; i < proj.size(); ++i) {
+    now.push_back({&proj[i], &frame.scans[i]->ranges_m});
+    bg.push_back({&proj[i], &empty.scans[i]->ranges_m});
+  }
+  const auto regions = occluded_regions(now, cell.protected_area, OcclusionParams{}, &bg);
+  auto covered = [&](Point2 p) {
+    return std::any_of(regions.begin(), regions.end(), [&](const Polygon& r) { return contains(r, p); });
+  };
+  EXPECT_TRUE(covered({0.0, 4.18}));
+  for (Point2 seen : {Point2{0.0, 3.6}, Point2{0.3, 3.0}, Point2{-0.3, 3.3}, Point2{0.5, 2.5}})
+    EXPECT_FALSE(covered(seen)) << seen.x_m << "," << seen.y_m;
+  // Everything dynamic is the person's own shadow: within 0.6 m of them.
+  for (const auto& r : regions)
+    for (const auto& v : r) EXPECT_LT(distance(v, {0.0, 4.0}), 0.8) << v.x_m << "," << v.y_m;
+}
+
+TEST(OcclusionGraph, InteriorPointIsAtTheLargestConvexCorner) {
+  // A 2 x 1 rectangle with a 1 cm notch in its bottom edge, numbered from the
+  // notch: node 0's corner is convex but tiny, its mean only 3 mm above the
+  // edge. The largest corners are (2,1) and (0,1) (twice the area: 2); the first
+  // of them, (2,1), gives the mean ((2+2+0)/3, (0+1+1)/3).
+  const Graph g{{{0.9, 0}, {1.0, 0.01}, {1.1, 0}, {2, 0}, {2, 1}, {0, 1}, {0, 0}},
+                {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}, {5, 6}, {6, 0}}};
+  const auto faces = find_faces(g);
+  ASSERT_EQ(faces.size(), 1u);
+  EXPECT_NEAR(faces[0].interior.x_m, 4.0 / 3, 1e-12);
+  EXPECT_NEAR(faces[0].interior.y_m, 2.0 / 3, 1e-12);
 }

@@ -16,10 +16,11 @@
 //     back. Each face is normalised to start at its smallest node number;
 //     clockwise faces (the outer face of each component) are dropped.
 //  5. A face is occluded when an interior point (mean of three consecutive
-//     vertices at a convex corner) is farther from every scanner than that
-//     scanner's range at that bearing (between two beams: along the chord of
-//     their echoes, the same edge the graph has; outside the FOV: unseen); only
-//     faces inside the protected area are kept.
+//     vertices at a convex corner: the corner with the largest triangle, so
+//     the point lies well inside even a face bounded by shrunk chords) is
+//     farther from every scanner than that scanner's range at that bearing
+//     (between two beams: along the chord of their echoes; outside the FOV:
+//     unseen); only faces inside the protected area are kept.
 #include <vector>
 
 #include "ssm/core/geometry.hpp"
