@@ -15,6 +15,7 @@ namespace cola = core::cola;
 ScannerServer::ScannerServer(const core::ScannerConfig& cfg, const std::string& bind_address, std::uint64_t seed,
                              double first_scan_s, double drift_ppm)
     : cfg_(cfg),
+      bind_address_(bind_address),
       rng_(seed),
       period_s_(1.0 / cfg.rate_hz),
       next_scan_s_(first_scan_s),
@@ -72,7 +73,7 @@ void ScannerServer::update(double t_s, const std::function<core::Scene(double)>&
     next_scan_s_ += period_s_;
   }
   while (!pending_.empty() && pending_.front().send_s <= t_s) {
-    for (auto& c : clients_)
+    for (auto& c : clients_)   // none while unplugged: the telegram is lost
       if (c.streaming) {
         c.peer->send(pending_.front().bytes);
         ++stats_.telegrams_sent;
@@ -88,7 +89,27 @@ void ScannerServer::update(double t_s, const std::function<core::Scene(double)>&
   }
 }
 
+void ScannerServer::set_plugged_in(bool plugged_in) {
+  if (plugged_in == this->plugged_in()) return;
+  if (plugged_in) {
+    try {
+      listen_fd_ = listen_tcp(bind_address_, cfg_.port);
+      spdlog::warn("scanner '{}': plugged back in, listening on {}:{}", cfg_.id, bind_address_, cfg_.port);
+    } catch (const std::exception& e) {   // e.g. the port taken meanwhile: stay unplugged, retry
+      spdlog::error("scanner '{}': cannot listen again: {}", cfg_.id, e.what());
+    }
+    return;
+  }
+  ::close(listen_fd_);
+  listen_fd_ = -1;
+  stats_.clients_dropped += clients_.size();
+  clients_.clear();   // Peer's destructor closes the connection
+  ++stats_.unplugs;
+  spdlog::warn("scanner '{}': unplugged (port {} closed)", cfg_.id, cfg_.port);
+}
+
 void ScannerServer::service() {
+  if (listen_fd_ < 0) return;
   for (int fd; (fd = accept_peer(listen_fd_)) >= 0;) {
     clients_.push_back({std::make_unique<Peer>(fd), {}, false});
     ++stats_.clients_accepted;
@@ -115,7 +136,7 @@ void ScannerServer::service() {
 }
 
 void ScannerServer::add_poll_fds(std::vector<pollfd>& fds) const {
-  fds.push_back({listen_fd_, POLLIN, 0});
+  if (listen_fd_ >= 0) fds.push_back({listen_fd_, POLLIN, 0});
   for (const auto& c : clients_)
     if (c.peer->open())
       fds.push_back({c.peer->fd(), static_cast<short>(POLLIN | (c.peer->wants_write() ? POLLOUT : 0)), 0});

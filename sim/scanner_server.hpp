@@ -25,6 +25,7 @@ struct ScannerStats {
   std::uint64_t clients_accepted = 0;
   std::uint64_t clients_dropped = 0;
   std::uint64_t bad_requests = 0;
+  std::uint64_t unplugs = 0;
 };
 
 class ScannerServer {
@@ -41,6 +42,11 @@ class ScannerServer {
   void service();
   void add_poll_fds(std::vector<pollfd>& fds) const;
   double next_event_s() const;
+  // A pulled cable: the port closes (clients dropped, connections refused) and
+  // telegrams are lost; plugging back in listens again. The device keeps
+  // measuring (its counter and clock run on).
+  void set_plugged_in(bool plugged_in);
+  bool plugged_in() const { return listen_fd_ >= 0; }
 
   const core::ScannerConfig& config() const { return cfg_; }
   const ScannerStats& stats() const { return stats_; }
@@ -62,6 +68,7 @@ class ScannerServer {
   std::uint32_t device_us(double t_s) const;
 
   core::ScannerConfig cfg_;
+  std::string bind_address_;
   int listen_fd_ = -1;
   std::mt19937_64 rng_;
   double period_s_;

@@ -59,21 +59,32 @@ void SimApp::publish_truth(double t_s) {
 }
 
 void SimApp::publish_health(core::TimeUs now_us) {
-  std::uint64_t sent = 0, clients = 0, dropped = 0;
+  std::uint64_t sent = 0, clients = 0, dropped = 0, unplugged = 0;
   for (const auto& s : scanners_) {
     sent += s->stats().telegrams_sent;
     clients += s->client_count();
     dropped += s->stats().clients_dropped;
+    unplugged += s->plugged_in() ? 0 : 1;
   }
   health_.set("elapsed_s", elapsed_s());
   health_.set("telegrams_sent", static_cast<double>(sent));
   health_.set("scanner_clients", static_cast<double>(clients));
   health_.set("scanner_clients_dropped", static_cast<double>(dropped));
+  health_.set("scanners_unplugged", static_cast<double>(unplugged));
   health_.set("robot_connected", robot_->connected() ? 1.0 : 0.0);
   health_.set("robot_line_errors", static_cast<double>(robot_->stats().line_errors));
   health_.set("robot_watchdog_stops", static_cast<double>(robot_->stats().watchdog_stops));
   health_.set("truth_published", static_cast<double>(truth_published_));
   health_.maybe_publish(now_us);
+}
+
+void SimApp::apply_faults(double t_s) {
+  for (auto& s : scanners_) {
+    const bool unplugged = std::any_of(scenario_.faults.begin(), scenario_.faults.end(), [&](const auto& f) {
+      return f.scanner_id == s->config().id && f.active_at(t_s);
+    });
+    s->set_plugged_in(!unplugged);
+  }
 }
 
 bool SimApp::run_once() {
@@ -90,6 +101,7 @@ bool SimApp::run_once() {
   ::poll(fds.data(), fds.size(), wait_ms);
 
   t = elapsed_s();
+  apply_faults(t);
   for (auto& s : scanners_) s->service();
   robot_->service(t);
   robot_->update(t);

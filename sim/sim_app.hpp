@@ -39,6 +39,7 @@ class SimApp {
   std::vector<TruthHuman> humans_at(double t_s) const;
   void publish_truth(double t_s);
   void publish_health(core::TimeUs now_us);
+  void apply_faults(double t_s);   // scenario faults: scanners unplugged and back
 
   lcm::LCM& lcm_;
   const common::Clock& clock_;

@@ -1,5 +1,6 @@
 #include "ssm/core/scenario.hpp"
 
+#include <algorithm>
 #include <set>
 
 namespace ssm::core {
@@ -103,7 +104,7 @@ HumanSpec read_human(const config::Reader& r) {
 
 Scenario read_scenario(const config::Reader& r, const std::filesystem::path& file) {
   Scenario s;
-  r.reject_unknown({"name", "duration_s", "seed", "cell", "robot", "humans", "trial"});
+  r.reject_unknown({"name", "duration_s", "seed", "cell", "robot", "humans", "faults", "trial"});
   s.name = r.text("name");
   s.duration_s = r.number("duration_s");
   r.require_positive("duration_s", s.duration_s);
@@ -118,6 +119,18 @@ Scenario read_scenario(const config::Reader& r, const std::filesystem::path& fil
   for (const auto& h : humans) {
     s.humans.push_back(read_human(h));
     if (h.has("id") && !ids.insert(s.humans.back().id).second) h.problem("id", "duplicate human id");
+  }
+  for (const auto& f : r.list_or_empty("faults")) {
+    f.reject_unknown({"type", "scanner", "t_s", "duration_s"});
+    const std::string type = f.text("type");
+    f.require_one_of("type", type, {"unplug_scanner"});
+    ScannerFault fault{f.text("scanner"), f.number("t_s"), f.number("duration_s")};
+    if (f.has("t_s") && fault.t_s < 0.0) f.problem("t_s", "must be >= 0");
+    f.require_positive("duration_s", fault.duration_s);
+    const bool known = std::any_of(s.cell.scanners.begin(), s.cell.scanners.end(),
+                                   [&](const ScannerConfig& sc) { return sc.id == fault.scanner_id; });
+    if (f.has("scanner") && !known) f.problem("scanner", "no scanner '" + fault.scanner_id + "' in the cell");
+    s.faults.push_back(std::move(fault));
   }
   std::set<int> ports;
   for (const auto& sc : s.cell.scanners)

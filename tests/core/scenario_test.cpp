@@ -100,6 +100,26 @@ TEST(Scenario, ErrorsAreReportedByKey) {
   EXPECT_EQ(error_keys(replace(replace(kGood, "duration_s: 10", "duration_s: 0"), "kind: walker", "kind: x")).size(), 2u);
 }
 
+TEST(Scenario, ScannerFaults) {
+  const std::string with_fault =
+      replace(kGood, "trial: {mode: static}",
+              "faults:\n  - {type: unplug_scanner, scanner: left, t_s: 4, duration_s: 2.5}\ntrial: {mode: static}");
+  TempScenario f(with_fault);
+  const Scenario s = load_scenario(f.path);
+  ASSERT_EQ(s.faults.size(), 1u);
+  EXPECT_EQ(s.faults[0].scanner_id, "left");
+  EXPECT_FALSE(s.faults[0].active_at(3.99));
+  EXPECT_TRUE(s.faults[0].active_at(4.0));
+  EXPECT_TRUE(s.faults[0].active_at(6.49));
+  EXPECT_FALSE(s.faults[0].active_at(6.5));
+  EXPECT_TRUE(load_scenario(TempScenario(kGood).path).faults.empty());
+  EXPECT_TRUE(has_key(error_keys(replace(with_fault, "scanner: left", "scanner: middle")), "faults[0].scanner"));
+  EXPECT_TRUE(has_key(error_keys(replace(with_fault, "unplug_scanner", "melt")), "faults[0].type"));
+  EXPECT_TRUE(has_key(error_keys(replace(with_fault, "duration_s: 2.5", "duration_s: 0")), "faults[0].duration_s"));
+  EXPECT_TRUE(has_key(error_keys(replace(with_fault, "t_s: 4", "t_s: -1")), "faults[0].t_s"));
+  EXPECT_TRUE(has_key(error_keys(replace(with_fault, ", duration_s: 2.5", "")), "faults[0].duration_s"));
+}
+
 // Field-by-field equality of two cells (names excluded from nothing: all compared).
 void expect_same_cell(const CellConfig& a, const CellConfig& b, const std::string& what) {
   SCOPED_TRACE(what);

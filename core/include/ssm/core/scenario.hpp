@@ -18,6 +18,8 @@
 //   humans:                          # optional (may be empty)
 //     - {id: 1, kind: mannequin, leg_radius_m: 0.06, leg_spacing_m: 0.3,
 //        path: [{t: 0, x: 0, y: 4}, {t: 5, x: 0, y: 0.7}]}
+//   faults:                          # optional: device faults the simulator plays
+//     - {type: unplug_scanner, scanner: left, t_s: 20, duration_s: 3}
 //   trial: {...}                     # optional, for the trial runner; ignored here
 #include <cstdint>
 #include <filesystem>
@@ -42,6 +44,15 @@ struct RobotScenario {
   double contact_threshold_m = 1.15;
 };
 
+// A scanner's cable pulled at t_s and plugged back duration_s later: its port
+// is closed (connections dropped, new ones refused) for that time.
+struct ScannerFault {
+  std::string scanner_id;
+  double t_s = 0.0;
+  double duration_s = 0.0;
+  bool active_at(double t) const { return t >= t_s && t < t_s + duration_s; }
+};
+
 struct Scenario {
   std::string name;
   double duration_s = 0.0;
@@ -49,6 +60,7 @@ struct Scenario {
   CellConfig cell;
   RobotScenario robot;
   std::vector<HumanSpec> humans;
+  std::vector<ScannerFault> faults;
 };
 
 // Reads a scenario from its top-level mapping; `file` resolves relative paths.
