@@ -81,6 +81,7 @@ ReleaseState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs no
     out.target = out.command = {CommandOp::kStop, 0.0};
     out.reason = "stop: " + *why;
     ReleaseState next = apply_release_hold(prev, out.target, now_us, s_to_us(cfg.hold_time_s)).next;
+    next.tracker_degraded = in.tracks && in.tracks->status == TrackerStatus::kDegraded;
     return next;
   }
 
@@ -171,7 +172,12 @@ ReleaseState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs no
   const std::string why_cap = di_capped ? "danger index" : "tracker degraded";
 
   // Candidates from least to most restrictive.
-  if (stop_pair >= 0) {
+  if (degraded && !prev.tracker_degraded) {
+    // A scanner was just lost: whoever it alone saw may be anywhere in its old
+    // view. Stop now; the degraded release (extra margin, cap) waits for the hold.
+    out.target = {CommandOp::kStop, 0.0};
+    out.reason = "stop: tracker degraded (" + tracks.status_text + "), release after the hold";
+  } else if (stop_pair >= 0) {
     const PairReport& d = out.pairs[stop_pair];
     out.target = {CommandOp::kStop, 0.0};
     out.decisive_pair = stop_pair;
@@ -218,7 +224,8 @@ ReleaseState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs no
     }
   }
 
-  const ReleaseResult rr = apply_release_hold(prev, out.target, now_us, s_to_us(cfg.hold_time_s));
+  ReleaseResult rr = apply_release_hold(prev, out.target, now_us, s_to_us(cfg.hold_time_s));
+  rr.next.tracker_degraded = degraded;
   out.command = rr.next.in_force;
   out.holding = rr.holding;
   out.hold_remaining_s = rr.hold_remaining_s;

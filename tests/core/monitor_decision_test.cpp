@@ -184,8 +184,21 @@ TEST(MonitorDecision, DegradedTrackerAddsMarginAndCaps) {
   Harness h;
   h.run_clear();
   h.tracks.status = TrackerStatus::kDegraded;
+  h.tracks.status_text = "right silent";
   h.tracks.tracks = {person(1, 5.0)};
+  // Losing a scanner stops at once, whatever the margins ...
   auto d = h.step(h.now + 50'000);
+  EXPECT_EQ(d.command.op, CommandOp::kStop);
+  EXPECT_EQ(d.reason, "stop: tracker degraded (right silent), release after the hold");
+  // ... and the degraded release (SLOW at the cap) waits for the hold time (1 s)
+  // from the first decision that wants it.
+  d = h.step(h.now + 50'000);
+  EXPECT_EQ(d.command.op, CommandOp::kStop);
+  EXPECT_TRUE(d.holding);
+  EXPECT_EQ(d.target.op, CommandOp::kSlow);
+  d = h.step(h.now + 950'000);
+  EXPECT_EQ(d.command.op, CommandOp::kStop);
+  d = h.step(h.now + 50'000);
   EXPECT_EQ(d.command.op, CommandOp::kSlow);
   EXPECT_DOUBLE_EQ(d.command.limit_m_s, 0.25);
   EXPECT_NEAR(d.pairs[0].terms.separation_m, 2.15 + 0.3, 1e-9);

@@ -180,6 +180,10 @@ TEST(Scenario, ShippedScenariosEmbedTheReferenceCell) {
   }
   const Scenario t = load_scenario(kSource / "config/scenarios/test_standing.yaml");
   expect_same_cell(t.cell, ref, "test_standing");
+  const Scenario f = load_scenario(kSource / "config/scenarios/test_fault_injection.yaml");
+  expect_same_cell(f.cell, ref, "test_fault_injection");
+  ASSERT_EQ(f.faults.size(), 1u);
+  EXPECT_EQ(f.faults[0].scanner_id, "left");
 }
 
 }  // namespace

@@ -11,7 +11,8 @@
 //    slow cap (closed form, then the configured list and minimum) with D >= S
 //    for every pair, else STOP. A release (any candidate above the limit in
 //    force) needs D - S >= hysteresis for every pair.
-// 3. Degraded tracker: extra margin in C and a speed cap; danger-index policy:
+// 3. Degraded tracker: STOP when it becomes degraded (a scanner just lost),
+//    then extra margin in C and a speed cap; danger-index policy:
 //    the largest DI-safe speed as a cap. The most restrictive result wins.
 // 4. Releases wait for the hold time (slow_resume.hpp).
 #include <cstdint>
