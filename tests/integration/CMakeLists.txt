@@ -3,3 +3,7 @@ foreach(script ${integration_scripts})
   get_filename_component(name ${script} NAME_WE)
   ssm_add_integration_test(integration.${name} ${script})
 endforeach()
+# The NIST trial once per monitor mode (dynamic above) and with the pcl tracker.
+ssm_add_integration_test(integration.test_trial_nist_static ${CMAKE_CURRENT_SOURCE_DIR}/test_trial_nist.sh static legs)
+ssm_add_integration_test(integration.test_trial_nist_directional ${CMAKE_CURRENT_SOURCE_DIR}/test_trial_nist.sh directional legs)
+ssm_add_integration_test(integration.test_trial_nist_pcl ${CMAKE_CURRENT_SOURCE_DIR}/test_trial_nist.sh dynamic pcl)

@@ -3,11 +3,14 @@
 # integration test, issue 6's trial in CI): launch_scripts/run_trial.sh on
 # nist_dynamic_1.0 shortened to its first two approaches (26 s): ssm_sim, two
 # scanner_drivers, tracker (legs), robot_bridge, ssm_monitor (dynamic), ssm_logger,
-# ssm_report. Expected: the runner exits 0; two approach events, no failure, no
+# ssm_report. Expected: the runner exits 0; two close approach events, no failure, no
 # contact; the monitor STOPs for the mannequin (an "object" reason) while it is
 # still outside the contact threshold, and lets the robot move again (signed
 # RESUME or SLOW) after it retreats, so the robot travels.
+# Usage: test_trial_nist.sh [MODE [TRACKER]] (default dynamic legs); CI runs it
+# once per monitor mode and once with the pcl tracker (tests/integration/CMakeLists.txt).
 set -euo pipefail
+MODE=${1:-dynamic} TRACKER=${2:-legs}
 BIN=${SSM_BIN:?set SSM_BIN to build/bin}
 SRC=${SSM_SOURCE:?set SSM_SOURCE to the source root}
 for b in ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_report ssm_logtool; do
@@ -24,23 +27,36 @@ sed -e 's/^duration_s: .*/duration_s: 26/' -e 's/^name: .*/name: nist_dynamic_1.
 grep -q "^duration_s: 26" "$work/scenario.yaml" || fail "could not shorten the scenario"
 
 cd "$SRC"
-launch_scripts/run_trial.sh "$work/scenario.yaml" "$work/out" --bin "$BIN" >"$work/run.log" 2>&1 ||
+echo "== nist_dynamic_1.0 (26 s), mode $MODE, tracker $TRACKER"
+launch_scripts/run_trial.sh "$work/scenario.yaml" "$work/out" --bin "$BIN" --mode "$MODE" --tracker "$TRACKER" \
+  >"$work/run.log" 2>&1 ||
   { tail -40 "$work/run.log"; fail "run_trial.sh exited $?"; }
 [[ -f $work/out/report.json && -f $work/out/trial.lcm ]] || fail "no report.json / trial.lcm"
 ls "$work"/out/*.png >/dev/null || fail "no plots"
 
 "$BIN/ssm_logtool" dump "$work/out/trial.lcm" --channel SSM_COMMAND >"$work/commands.jsonl"
-python3 - "$work/out/report.json" "$work/commands.jsonl" <<'PY'
+"$BIN/ssm_logtool" dump "$work/out/trial.lcm" --channel 'SSM_STATUS|TRACKS' --start 10 --end 11 >"$work/status.jsonl"
+python3 - "$work/out/report.json" "$work/commands.jsonl" "$MODE" "$TRACKER" "$work/status.jsonl" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1])); s = r["summary"]
+mode, tracker = sys.argv[3], sys.argv[4]
+status = [json.loads(l) for l in open(sys.argv[5])]
 def check(ok, what):
     print(("ok   " if ok else "FAIL ") + what)
     if not ok: sys.exit(1)
-check(s["events"] == 2, f"two approach events (got {s['events']})")
+modes = {m["msg"]["mode"] for m in status if m["channel"] == "SSM_STATUS"}
+check(modes == {["static", "dynamic", "directional"].index(mode)}, f"the monitor ran in {mode} mode ({modes})")
+names = {m["msg"]["tracker_name"] for m in status if m["channel"] == "TRACKS"}
+check(names == {tracker}, f"the {tracker} tracker made the tracks ({names})")
+# Two real approaches (to 0.7 m from the rail); the report may also count a short
+# event when S grows with the robot's speed as it resumes while the mannequin is
+# still within it (d < S in force), so count the close ones.
+close = [e for e in r["events"] if e["min_distance_m"] < e["contact_threshold_m"] + 0.5]
+check(len(close) == 2, f"two close approach events (got {len(close)} of {s['events']})")
 check(s["failures"] == 0 and s["contacts"] == 0, f"no failure, no contact ({s['failures']}, {s['contacts']})")
 for e in r["events"]:
-    check(e["stopped_before_contact"] and e["min_distance_m"] < e["contact_threshold_m"] + 0.5,
-          f"event at {e['t_start_s']:.1f} s: stopped before contact, min distance {e['min_distance_m']:.2f} m")
+    check(e["stopped_before_contact"], f"event at {e['t_start_s']:.1f} s: stopped before contact, "
+          f"min distance {e['min_distance_m']:.2f} m")
 check(s["robot_travel_m"] > 0.3, f"robot travels between approaches ({s['robot_travel_m']:.2f} m)")
 ops = [json.loads(l)["msg"] for l in open(sys.argv[2])]
 stop_obj = [i for i, m in enumerate(ops) if m["op"] == 2 and "object" in m["reason"]]
