@@ -26,11 +26,11 @@ ssm_monitor:
   occlusion:
     policy: slow               # ignore | slow | stop (SPEC default slow)
     min_area_m2: 0.09          # smaller than a standing person's footprint (0.3 m x 0.3 m)
-  # Hidden regions count only inside this polygon: the floor between the two
-  # scanners (x = +-2.3, in front of the columns at +-2.5), where a person can
-  # stand next to the robot's path. The blind wedge behind each scanner and the
-  # column shadows beyond it reach x = -+2.36 and are entered only through the
-  # area both scanners see, so a person there was tracked on the way in.
+  # Hidden regions count only by their part inside this convex polygon: the
+  # floor between the two scanners (x = +-2.3, in front of the columns at
+  # +-2.5), where a person can stand next to the robot's path. The blind wedge
+  # behind each scanner and the column shadows beyond it are entered only
+  # through the area both scanners see, so a person there was tracked on the way in.
   protected_area: [[-2.25, -4.5], [2.25, -4.5], [2.25, 4.5], [-2.25, 4.5]]
   danger_index:                # shown in SSM_STATUS per pair; not used as a cap here
     enabled: true

@@ -1,5 +1,7 @@
 #include "ssm/core/monitor_config.hpp"
 
+#include "ssm/core/occlusion_policy.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -188,7 +190,11 @@ MonitorConfig read_monitor_config(const config::Reader& r) {
                                        : OcclusionPolicy::kSlow;
     non_negative(o, "min_area_m2", c.occlusion_min_area_m2);
   }
-  if (r.has("protected_area")) c.protected_area = read_polygon(r, "protected_area");
+  if (r.has("protected_area")) {
+    c.protected_area = read_polygon(r, "protected_area");
+    if (c.protected_area.size() >= 3 && !is_convex(c.protected_area))
+      r.problem("protected_area", "must be convex (occluded regions are clipped to it)");
+  }
   if (const auto d = r.child("danger_index"); d.valid()) c.danger = read_danger(d);
   return c;
 }

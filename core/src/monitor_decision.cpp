@@ -110,10 +110,11 @@ ReleaseState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs no
     const double occ_age = std::max(0.0, out.ages.occlusion_s);
     const auto& regions = in.occlusion->regions;
     for (std::size_t i = 0; i < regions.size(); ++i) {
-      if (!region_relevant(cfg, regions[i].polygon)) continue;
+      const auto part = relevant_part(cfg, regions[i].polygon);
+      if (!part) continue;
       for (const auto& c : robot.circles) {
         PairReport& r = out.pairs.emplace_back();
-        r.basis = pair_basis(cfg, unseen_person(regions[i].polygon, c.position, occ_age), c.position,
+        r.basis = pair_basis(cfg, unseen_person(*part, c.position, occ_age), c.position,
                              c.velocity, c.radius_m, robot_age, 0.0);
         r.object_id = -1 - static_cast<std::int32_t>(i);
         r.robot_circle = c.name;

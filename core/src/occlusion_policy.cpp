@@ -1,5 +1,6 @@
 #include "ssm/core/occlusion_policy.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ssm::core {
@@ -14,11 +15,6 @@ Point2 closest_on_segment(Point2 p, Point2 a, Point2 b) {
   return a + t * d;
 }
 
-bool segments_cross(Point2 a, Point2 b, Point2 c, Point2 d) {
-  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
-  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
-}
 }  // namespace
 
 Point2 closest_point(const Polygon& poly, Point2 p) {
@@ -33,20 +29,48 @@ Point2 closest_point(const Polygon& poly, Point2 p) {
   return best;
 }
 
-bool polygons_overlap(const Polygon& a, const Polygon& b) {
-  for (const auto& p : a)
-    if (contains(b, p)) return true;
-  for (const auto& p : b)
-    if (contains(a, p)) return true;
-  for (std::size_t i = 0, n = a.size(); i < n; ++i)
-    for (std::size_t j = 0, m = b.size(); j < m; ++j)
-      if (segments_cross(a[i], a[(i + 1) % n], b[j], b[(j + 1) % m])) return true;
-  return false;
+bool is_convex(const Polygon& poly) {
+  const std::size_t n = poly.size();
+  if (n < 3) return false;
+  int sign = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double c = cross(poly[(i + 1) % n] - poly[i], poly[(i + 2) % n] - poly[(i + 1) % n]);
+    if (std::abs(c) < 1e-12) continue;
+    const int s = c > 0 ? 1 : -1;
+    if (sign != 0 && s != sign) return false;
+    sign = s;
+  }
+  return sign != 0;
 }
 
-bool region_relevant(const MonitorConfig& cfg, const Polygon& region) {
-  if (std::abs(signed_area(region)) < cfg.occlusion_min_area_m2) return false;
-  return cfg.protected_area.empty() || polygons_overlap(region, cfg.protected_area);
+Polygon clip_to_convex(const Polygon& subject, const Polygon& convex) {
+  Polygon clip = convex;
+  if (signed_area(clip) < 0) std::reverse(clip.begin(), clip.end());
+  Polygon out = subject;
+  if (signed_area(out) < 0) std::reverse(out.begin(), out.end());
+  for (std::size_t i = 0, n = clip.size(); i < n && !out.empty(); ++i) {
+    const Point2 a = clip[i], b = clip[(i + 1) % n];
+    const auto inside = [&](Point2 p) { return cross(b - a, p - a) >= 0.0; };
+    const Polygon in = std::move(out);
+    out.clear();
+    for (std::size_t j = 0, m = in.size(); j < m; ++j) {
+      const Point2 p = in[j], q = in[(j + 1) % m];
+      const bool p_in = inside(p), q_in = inside(q);
+      if (p_in) out.push_back(p);
+      if (p_in != q_in) {
+        // Where pq crosses the clip line ab.
+        const double t = cross(b - a, a - p) / cross(b - a, q - p);
+        out.push_back(p + t * (q - p));
+      }
+    }
+  }
+  return out;
+}
+
+std::optional<Polygon> relevant_part(const MonitorConfig& cfg, const Polygon& region) {
+  Polygon part = cfg.protected_area.empty() ? region : clip_to_convex(region, cfg.protected_area);
+  if (part.size() < 3 || std::abs(signed_area(part)) < cfg.occlusion_min_area_m2) return std::nullopt;
+  return part;
 }
 
 HumanSample unseen_person(const Polygon& region, Point2 robot_centre, double age_s) {

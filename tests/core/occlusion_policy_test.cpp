@@ -16,22 +16,46 @@ TEST(OcclusionPolicy, ClosestPoint) {
   EXPECT_EQ(inside, (Point2{2.5, 0.5}));
 }
 
-TEST(OcclusionPolicy, Overlap) {
-  const Polygon a = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
-  EXPECT_TRUE(polygons_overlap(a, {{1, 1}, {3, 1}, {3, 3}, {1, 3}}));
-  EXPECT_FALSE(polygons_overlap(a, {{3, 0}, {4, 0}, {4, 1}}));
-  // A cross: no vertex inside the other, edges cross.
-  EXPECT_TRUE(polygons_overlap({{-1, 0.5}, {3, 0.5}, {3, 1.5}, {-1, 1.5}}, {{0.5, -1}, {1.5, -1}, {1.5, 3}, {0.5, 3}}));
+TEST(OcclusionPolicy, Convexity) {
+  EXPECT_TRUE(is_convex({{0, 0}, {2, 0}, {2, 2}, {0, 2}}));
+  EXPECT_TRUE(is_convex({{0, 2}, {2, 2}, {2, 0}, {0, 0}}));            // clockwise
+  EXPECT_TRUE(is_convex({{0, 0}, {1, 0}, {2, 0}, {2, 2}, {0, 2}}));    // collinear vertex
+  EXPECT_FALSE(is_convex({{0, 0}, {2, 0}, {1, 0.5}, {2, 2}, {0, 2}}));  // a dent
+  EXPECT_FALSE(is_convex({{0, 0}, {1, 1}}));
 }
 
-TEST(OcclusionPolicy, RelevantRegions) {
+TEST(OcclusionPolicy, ClipToConvex) {
+  const Polygon area = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  // A 2 x 1 rectangle half outside: the part inside is the 1 x 1 square.
+  const Polygon part = clip_to_convex({{1, 0.5}, {3, 0.5}, {3, 1.5}, {1, 1.5}}, area);
+  EXPECT_NEAR(signed_area(part), 1.0, 1e-12);
+  for (const auto& v : part) EXPECT_LE(v.x_m, 2.0 + 1e-12);
+  // Entirely outside: nothing; entirely inside: itself; clockwise input works.
+  EXPECT_TRUE(clip_to_convex({{3, 0}, {4, 0}, {4, 1}}, area).empty());
+  EXPECT_NEAR(signed_area(clip_to_convex({{0.5, 0.5}, {0.5, 1}, {1, 1}}, area)), 0.125, 1e-12);
+  // A non-convex L, [1,3]x[1,2] u [1,2]x[0,3] (area 4), over the area's edge:
+  // inside is [1,2]x[0,2], 2 m^2.
+  const Polygon l = {{1, 0}, {2, 0}, {2, 1}, {3, 1}, {3, 2}, {2, 2}, {2, 3}, {1, 3}};
+  EXPECT_NEAR(std::abs(signed_area(l)), 4.0, 1e-12);
+  EXPECT_NEAR(signed_area(clip_to_convex(l, area)), 2.0, 1e-12);
+}
+
+TEST(OcclusionPolicy, RelevantPartIsClippedToTheProtectedArea) {
   MonitorConfig c;
   c.occlusion_min_area_m2 = 0.1;
-  EXPECT_FALSE(region_relevant(c, {{0, 0}, {0.2, 0}, {0.2, 0.2}, {0, 0.2}}));  // 0.04 m^2
-  EXPECT_TRUE(region_relevant(c, {{0, 0}, {1, 0}, {1, 1}, {0, 1}}));
+  EXPECT_FALSE(relevant_part(c, {{0, 0}, {0.2, 0}, {0.2, 0.2}, {0, 0.2}}));  // 0.04 m^2
+  ASSERT_TRUE(relevant_part(c, {{0, 0}, {1, 0}, {1, 1}, {0, 1}}));             // no area: all of it
   c.protected_area = {{-1, -1}, {0.5, -1}, {0.5, 0.5}, {-1, 0.5}};
-  EXPECT_TRUE(region_relevant(c, {{0, 0}, {1, 0}, {1, 1}, {0, 1}}));
-  EXPECT_FALSE(region_relevant(c, {{2, 2}, {3, 2}, {3, 3}, {2, 3}}));
+  // The unit square overlaps the area in [0,0.5]^2 = 0.25 m^2: that part counts.
+  const auto part = relevant_part(c, {{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+  ASSERT_TRUE(part);
+  EXPECT_NEAR(signed_area(*part), 0.25, 1e-12);
+  // The unseen person stands on the clipped part: from (0.5, 0.9) that is (0.5, 0.5),
+  // not (0.5, 0.9) on the whole square.
+  EXPECT_NEAR(distance(closest_point(*part, {0.5, 0.9}), {0.5, 0.5}), 0.0, 1e-12);
+  // A big region that only grazes the area (0.05 x 1 inside) is below min_area.
+  EXPECT_FALSE(relevant_part(c, {{0.45, -1}, {3, -1}, {3, 3}, {0.45, 3}}));
+  EXPECT_FALSE(relevant_part(c, {{2, 2}, {3, 2}, {3, 3}, {2, 3}}));
 }
 
 TEST(OcclusionPolicy, UnseenPersonUsesStaticSpeedInEveryMode) {

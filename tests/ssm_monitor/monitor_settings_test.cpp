@@ -58,6 +58,22 @@ TEST(MonitorSettings, ProblemsAreListedByKeyPath) {
   EXPECT_NE(why.find("ssm_monitor.heartbeat_hz"), std::string::npos) << why;
 }
 
+TEST(MonitorSettings, ProtectedAreaMustBeConvex) {
+  std::string text;
+  {
+    std::ifstream in(kSource / "config/ssm_monitor/nist.yaml");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto file = kSource / "config/ssm_monitor/nist.yaml";
+  const std::string area = "protected_area: [[-2.25, -4.5], [2.25, -4.5], [2.25, 4.5], [-2.25, 4.5]]";
+  ASSERT_NE(text.find(area), std::string::npos);
+  std::string dented = text;
+  dented.replace(dented.find(area), area.size(),
+                 "protected_area: [[-2.25, -4.5], [2.25, -4.5], [0.0, 0.0], [2.25, 4.5], [-2.25, 4.5]]");
+  const std::string why = problems_of(dented, file);
+  EXPECT_NE(why.find("ssm_monitor.protected_area: must be convex"), std::string::npos) << why;
+}
+
 TEST(MonitorSettings, MissingFileIsAClearError) {
   try {
     load_monitor_settings("/nonexistent/monitor.yaml");

@@ -8,6 +8,8 @@
 //   slow    the region takes part in choosing the slow cap like a person; when
 //           no cap keeps S below D, STOP;
 //   stop    any region with D < S forces STOP.
+#include <optional>
+
 #include "ssm/core/geometry.hpp"
 #include "ssm/core/monitor_config.hpp"
 #include "ssm/core/separation_modes.hpp"
@@ -17,12 +19,19 @@ namespace ssm::core {
 // Nearest point of the polygon (as a region) to p: p itself when inside.
 Point2 closest_point(const Polygon& poly, Point2 p);
 
-// Whether two simple polygons overlap (a vertex inside the other, or crossing edges).
-bool polygons_overlap(const Polygon& a, const Polygon& b);
+// A convex polygon (either orientation, no three vertices needed in a row).
+bool is_convex(const Polygon& poly);
 
-// A region matters when it is at least min_area and overlaps the protected
-// area (every region counts when no protected area is configured).
-bool region_relevant(const MonitorConfig& cfg, const Polygon& region);
+// The part of `subject` inside the convex polygon `convex` (Sutherland-Hodgman,
+// counter-clockwise). For a non-convex subject the result may carry zero-width
+// edges along the clip boundary: its area is exact and a nearest point on it is
+// never farther than the true one, so it errs on the safe side.
+Polygon clip_to_convex(const Polygon& subject, const Polygon& convex);
+
+// The part of a region that matters: the region clipped to the protected area
+// (the whole region when none is configured) when that part is at least
+// min_area, else nothing.
+std::optional<Polygon> relevant_part(const MonitorConfig& cfg, const Polygon& region);
 
 // The unseen person standing at the edge of the region nearest to `robot_centre`.
 HumanSample unseen_person(const Polygon& region, Point2 robot_centre, double age_s);
