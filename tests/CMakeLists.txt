@@ -11,7 +11,7 @@ function(ssm_add_integration_test name script)
 endfunction()
 
 add_subdirectory(core)
-foreach(dir common logger scanner_driver robot_bridge tracker ssm_monitor sim tools tools_calc integration)
+foreach(dir common logger scanner_driver robot_bridge tracker ssm_monitor sim tools tools_calc e2e integration)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

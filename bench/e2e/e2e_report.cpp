@@ -1,0 +1,153 @@
+#include "e2e_report.hpp"
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace ssm::bench {
+
+namespace {
+
+std::string ms(std::int64_t us) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%8.3f", static_cast<double>(us) / 1000.0);
+  return b;
+}
+std::string ms(double us) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%8.3f", us / 1000.0);
+  return b;
+}
+std::string pct(double share) {
+  char b[16];
+  std::snprintf(b, sizeof b, "%5.1f%%", share * 100.0);
+  return b;
+}
+std::string pad(std::string s, std::size_t w) {
+  if (s.size() < w) s.append(w - s.size(), ' ');
+  return s;
+}
+
+void row(std::ostream& out, const std::string& name, const Stats& s, const std::string& share) {
+  out << "  " << pad(name, 34) << ms(s.p50_us) << ' ' << ms(s.p90_us) << ' ' << ms(s.p99_us) << ' '
+      << ms(s.max_us) << ' ' << ms(s.mean_us) << "  " << share << '\n';
+}
+
+void section(std::ostream& out, const std::string& title, const std::string& out_name,
+             const std::vector<LatencySample>& samples) {
+  const StageStats st = stage_stats(samples);
+  out << title << " (n = " << samples.size() << ")\n";
+  out << "  " << pad("stage [ms]", 34) << "     p50      p90      p99      max     mean   share\n";
+  row(out, "total: scan utime -> " + out_name, st.total, pct(samples.empty() ? 0.0 : 1.0));
+  row(out, "  driver:  scan utime -> SCAN", st.driver, pct(st.driver_share));
+  row(out, "  tracker: SCAN -> TRACKS", st.tracker, pct(st.tracker_share));
+  row(out, "  monitor: TRACKS -> " + out_name, st.monitor, pct(st.monitor_share));
+  row(out, "  (tracker CPU per frame)", st.tracker_cpu, "");
+  row(out, "  (monitor: TRACKS -> decision)", st.monitor_wait, "");
+  row(out, "  (from the frame's oldest scan)", st.from_oldest, "");
+}
+
+void json_stats(std::ostream& out, const Stats& s) {
+  char b[256];
+  std::snprintf(b, sizeof b,
+                "{\"n\": %d, \"p50_us\": %lld, \"p90_us\": %lld, \"p99_us\": %lld, \"max_us\": %lld, "
+                "\"min_us\": %lld, \"mean_us\": %.1f}",
+                s.n, static_cast<long long>(s.p50_us), static_cast<long long>(s.p90_us),
+                static_cast<long long>(s.p99_us), static_cast<long long>(s.max_us),
+                static_cast<long long>(s.min_us), s.mean_us);
+  out << b;
+}
+
+void json_section(std::ostream& out, const std::vector<LatencySample>& samples, std::int64_t target_us) {
+  const StageStats st = stage_stats(samples);
+  out << "{\"n\": " << samples.size() << ", \"stages\": {";
+  const std::pair<const char*, const Stats*> stages[] = {
+      {"total", &st.total},           {"driver", &st.driver},
+      {"tracker", &st.tracker},       {"monitor", &st.monitor},
+      {"tracker_cpu", &st.tracker_cpu}, {"monitor_wait", &st.monitor_wait},
+      {"from_oldest_scan", &st.from_oldest}};
+  bool first = true;
+  for (const auto& [name, s] : stages) {
+    out << (first ? "" : ", ") << '"' << name << "\": ";
+    json_stats(out, *s);
+    first = false;
+  }
+  char b[160];
+  std::snprintf(b, sizeof b, "}, \"share\": {\"driver\": %.4f, \"tracker\": %.4f, \"monitor\": %.4f}", st.driver_share,
+                st.tracker_share, st.monitor_share);
+  out << b << ", \"p99_meets_target\": "
+      << (samples.empty() ? "null" : (st.total.p99_us <= target_us ? "true" : "false")) << '}';
+}
+
+std::string json_string(const std::string& s) {
+  std::string r = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      r += '\\';
+      r += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", c);
+      r += b;
+    } else {
+      r += c;
+    }
+  }
+  return r + '"';
+}
+
+}  // namespace
+
+void write_table(std::ostream& out, const ReportInfo& info, const Analysis& a) {
+  const Counts& c = a.counts;
+  int occ = 0;
+  for (const auto& x : a.commands) occ += x.trigger == "occlusion";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.1f", info.duration_s);
+  out << "End-to-end latency: scan utime -> published output, stages by the log's event times\n";
+  out << "log: " << info.log_path << " (" << b << " s, " << info.events << " events, " << info.decode_errors
+      << " undecodable)\n";
+  out << "commands: " << c.commands << ", changes: " << c.changes << " (caused by a scan: " << c.from_scan << ", "
+      << occ << " of them via OCCLUSION; robot input or timer: " << c.not_from_scan
+      << "; without a status: " << c.no_status << "; frame or scan not in the log: " << c.unmatched << ")\n";
+  out << "TRACKS frames: " << c.frames << ", with a decision in the log: " << c.frames_decided << "\n\n";
+  section(out, "SSM_COMMAND changes caused by a scan", "SSM_COMMAND", a.commands);
+  out << '\n';
+  section(out, "Every frame's first decision (SSM_STATUS)", "SSM_STATUS", a.decisions);
+  const StageStats cs = stage_stats(a.commands), ds = stage_stats(a.decisions);
+  out << "\ntarget p99 <= " << ms(info.target_p99_us) << " ms: commands "
+      << (a.commands.empty() ? "no samples" : (cs.total.p99_us <= info.target_p99_us ? "met" : "NOT met"))
+      << ", decisions "
+      << (a.decisions.empty() ? "no samples" : (ds.total.p99_us <= info.target_p99_us ? "met" : "NOT met")) << '\n';
+}
+
+void write_json(std::ostream& out, const ReportInfo& info, const Analysis& a) {
+  const Counts& c = a.counts;
+  char b[64];
+  std::snprintf(b, sizeof b, "%.3f", info.duration_s);
+  out << "{\"log\": " << json_string(info.log_path) << ", \"duration_s\": " << b << ", \"events\": " << info.events
+      << ", \"decode_errors\": " << info.decode_errors << ", \"target_p99_us\": " << info.target_p99_us
+      << ",\n \"counts\": {\"commands\": " << c.commands << ", \"changes\": " << c.changes
+      << ", \"from_scan\": " << c.from_scan << ", \"not_from_scan\": " << c.not_from_scan
+      << ", \"no_status\": " << c.no_status << ", \"unmatched\": " << c.unmatched << ", \"frames\": " << c.frames
+      << ", \"frames_decided\": " << c.frames_decided << "},\n \"commands\": ";
+  json_section(out, a.commands, info.target_p99_us);
+  out << ",\n \"decisions\": ";
+  json_section(out, a.decisions, info.target_p99_us);
+  out << "}\n";
+}
+
+void write_csv(std::ostream& out, const Analysis& a) {
+  out << "kind,trigger,op,scanner_id,frame_utime,total_us,driver_us,tracker_us,monitor_us,from_oldest_us,"
+         "tracker_cpu_us,monitor_wait_us\n";
+  auto lines = [&](const char* kind, const std::vector<LatencySample>& v) {
+    for (const auto& x : v)
+      out << kind << ',' << x.trigger << ',' << static_cast<int>(x.op) << ',' << x.scanner_id << ',' << x.frame_utime
+          << ',' << x.total_us << ',' << x.driver_us << ',' << x.tracker_us << ',' << x.monitor_us << ','
+          << x.from_oldest_us << ',' << x.tracker_cpu_us << ',' << x.monitor_wait_us << '\n';
+  };
+  lines("command", a.commands);
+  lines("decision", a.decisions);
+}
+
+}  // namespace ssm::bench

@@ -1,0 +1,24 @@
+#pragma once
+// Text table, JSON and per-sample CSV of an end-to-end latency analysis.
+#include <cstdint>
+#include <ostream>
+#include <string>
+
+#include "e2e_analysis.hpp"
+
+namespace ssm::bench {
+
+struct ReportInfo {
+  std::string log_path;
+  double duration_s = 0.0;
+  std::int64_t events = 0;
+  int decode_errors = 0;
+  std::int64_t target_p99_us = 2000;  // SPEC section 14: p99 <= 2 ms of software latency
+};
+
+void write_table(std::ostream& out, const ReportInfo& info, const Analysis& a);
+void write_json(std::ostream& out, const ReportInfo& info, const Analysis& a);
+// One line per sample: kind (command|decision), trigger, op, scanner, frame utime, stages in us.
+void write_csv(std::ostream& out, const Analysis& a);
+
+}  // namespace ssm::bench

@@ -1,0 +1,237 @@
+// bench/e2e analysis: a real LCM log written here with hand-chosen event times,
+// so that every latency below is known by subtraction (comments give it).
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "e2e_analysis.hpp"
+#include "e2e_log.hpp"
+#include "ssm/laser_scan_t.hpp"
+#include "ssm/ssm_command_t.hpp"
+#include "ssm/ssm_status_t.hpp"
+#include "ssm/track_list_t.hpp"
+
+namespace ssm::bench {
+namespace {
+
+class LogBuilder {
+ public:
+  explicit LogBuilder(std::string path) : path_(std::move(path)), log_(path_, "w") {}
+  template <typename Msg>
+  void put(const std::string& channel, std::int64_t log_us, const Msg& m) {
+    std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
+    m.encode(buf.data(), 0, static_cast<int>(buf.size()));
+    raw(channel, log_us, buf);
+  }
+  void raw(const std::string& channel, std::int64_t log_us, std::vector<std::uint8_t> bytes) {
+    lcm::LogEvent ev;
+    ev.eventnum = n_++;
+    ev.timestamp = log_us;
+    ev.channel = channel;
+    ev.datalen = static_cast<int32_t>(bytes.size());
+    ev.data = bytes.data();
+    ASSERT_EQ(log_.writeEvent(&ev), 0);
+  }
+  void scan(const std::string& id, std::int64_t utime, std::int64_t log_us) {
+    ssm::laser_scan_t m{};
+    m.utime = utime;
+    m.scanner_id = id;
+    m.nranges = 3;
+    m.ranges_m = {1.0f, 2.0f, 0.0f};
+    put("SCAN_" + id, log_us, m);
+  }
+  void tracks(std::int64_t left_utime, std::int64_t right_utime, std::int64_t log_us) {
+    ssm::track_list_t m{};
+    m.utime = std::max(left_utime, right_utime);
+    m.tracker_name = "legs";
+    m.nscans = 2;
+    m.scan_ids = {"left", "right"};
+    m.scan_utimes = {left_utime, right_utime};
+    m.processing_time_us = 200;
+    put("TRACKS", log_us, m);
+  }
+  // Ages as the monitor computes them: (now - input utime) in seconds, -1 without input.
+  void status(std::int64_t utime, std::int64_t tracks_utime, std::int64_t occlusion_utime, std::int64_t log_us) {
+    ssm::ssm_status_t m{};
+    m.utime = utime;
+    m.tracks_age_s = tracks_utime < 0 ? -1.0 : static_cast<double>(utime - tracks_utime) * 1e-6;
+    m.occlusion_age_s = occlusion_utime < 0 ? -1.0 : static_cast<double>(utime - occlusion_utime) / 1e6;
+    put("SSM_STATUS", log_us, m);
+  }
+  void command(std::int64_t utime, std::int8_t op, double limit, std::int64_t log_us) {
+    ssm::ssm_command_t m{};
+    m.utime = utime;
+    m.sender = "ssm_monitor";
+    m.op = op;
+    m.speed_limit_m_s = limit;
+    put("SSM_COMMAND", log_us, m);
+  }
+  void close() { log_.close(); }
+
+ private:
+  std::string path_;
+  lcm::LogFile log_;
+  int64_t n_ = 0;
+};
+
+constexpr std::int8_t kResume = ssm::ssm_command_t::OP_RESUME;
+constexpr std::int8_t kSlow = ssm::ssm_command_t::OP_SLOW;
+constexpr std::int8_t kStop = ssm::ssm_command_t::OP_STOP;
+constexpr std::int64_t T = 1'700'000'000'000'000;  // an epoch time, us
+
+std::string temp_log(const char* name) {
+  return (std::filesystem::temp_directory_path() / (std::string(name) + "_" + std::to_string(::getpid()) + ".lcm"))
+      .string();
+}
+
+// Two frames; four command changes: one from the robot input, one from a new
+// TRACKS frame, one from a new OCCLUSION frame, a shutdown STOP without status.
+void write_known_log(const std::string& path, bool garbage = false) {
+  LogBuilder b(path);
+  // Frame F0 (newest scan: right at T+980000).
+  b.scan("left", T + 960'000, T + 960'200);
+  b.scan("right", T + 980'000, T + 980'300);            // driver 300
+  b.tracks(T + 960'000, T + 980'000, T + 980'500);      // tracker 200
+  b.command(T + 980'600, kResume, 0.0, T + 980'650);    // first command: not a change
+  b.status(T + 980'600, T + 980'000, -1, T + 980'700);  // F0's first decision: monitor 200, total 700
+  // Robot input: SLOW on the old frame (not caused by a scan).
+  b.command(T + 990'000, kSlow, 0.25, T + 990'050);
+  b.status(T + 990'000, T + 980'000, -1, T + 990'100);
+  b.command(T + 1'000'000, kSlow, 0.25, T + 1'000'050);  // heartbeat: no change
+  // Frame F1 (newest scan: right at T+1020000).
+  b.scan("left", T + 1'000'000, T + 1'000'300);
+  b.scan("right", T + 1'020'000, T + 1'020'250);            // driver 250
+  b.tracks(T + 1'000'000, T + 1'020'000, T + 1'020'650);    // tracker 400
+  b.command(T + 1'020'800, kStop, 0.0, T + 1'020'900);      // monitor 250, total 900, oldest 20900, wait 150
+  b.status(T + 1'020'800, T + 1'020'000, -1, T + 1'020'950);  // F1's first decision: monitor 300, total 950
+  if (garbage) b.raw("SSM_STATUS", T + 1'020'960, {1, 2, 3});
+  // OCCLUSION of F1 arrives: SLOW 0.1.
+  b.command(T + 1'021'000, kSlow, 0.1, T + 1'021'100);      // monitor 450, total 1100
+  b.status(T + 1'021'000, T + 1'020'000, T + 1'020'000, T + 1'021'150);
+  // Shutdown STOP: no status.
+  b.command(T + 1'030'000, kStop, 0.0, T + 1'030'050);
+  b.close();
+}
+
+TEST(E2eLatency, MatchesCommandChangesToTheFramesThatCausedThem) {
+  const std::string path = temp_log("e2e_known");
+  write_known_log(path);
+  const LogReadResult r = read_log(path, LogChannels{});
+  std::filesystem::remove(path);
+  EXPECT_EQ(r.events_read, 16);
+  EXPECT_TRUE(r.decode_errors.empty());
+  const Analysis a = analyse(r.events);
+
+  EXPECT_EQ(a.counts.commands, 6);
+  EXPECT_EQ(a.counts.changes, 4);
+  EXPECT_EQ(a.counts.from_scan, 2);
+  EXPECT_EQ(a.counts.not_from_scan, 1);
+  EXPECT_EQ(a.counts.no_status, 1);
+  EXPECT_EQ(a.counts.unmatched, 0);
+  EXPECT_EQ(a.counts.frames, 2);
+
+  ASSERT_EQ(a.commands.size(), 2u);
+  const LatencySample& stop = a.commands[0];
+  EXPECT_EQ(stop.trigger, "tracks");
+  EXPECT_EQ(stop.op, kStop);
+  EXPECT_EQ(stop.scanner_id, "right");
+  EXPECT_EQ(stop.frame_utime, T + 1'020'000);
+  EXPECT_EQ(stop.driver_us, 250);
+  EXPECT_EQ(stop.tracker_us, 400);
+  EXPECT_EQ(stop.monitor_us, 250);
+  EXPECT_EQ(stop.total_us, 900);
+  EXPECT_EQ(stop.from_oldest_us, 20'900);
+  EXPECT_EQ(stop.monitor_wait_us, 150);
+  EXPECT_EQ(stop.tracker_cpu_us, 200);
+  const LatencySample& slow = a.commands[1];
+  EXPECT_EQ(slow.trigger, "occlusion");
+  EXPECT_EQ(slow.op, kSlow);
+  EXPECT_EQ(slow.frame_utime, T + 1'020'000);
+  EXPECT_EQ(slow.monitor_us, 450);
+  EXPECT_EQ(slow.total_us, 1100);
+
+  ASSERT_EQ(a.decisions.size(), 2u);
+  EXPECT_EQ(a.counts.frames_decided, 2);
+  EXPECT_EQ(a.decisions[0].total_us, 700);
+  EXPECT_EQ(a.decisions[0].driver_us, 300);
+  EXPECT_EQ(a.decisions[0].tracker_us, 200);
+  EXPECT_EQ(a.decisions[0].monitor_us, 200);
+  EXPECT_EQ(a.decisions[1].total_us, 950);
+  EXPECT_EQ(a.decisions[1].monitor_us, 300);
+
+  // Stages of the two commands: means 250/400/350 of a mean total 1000.
+  const StageStats st = stage_stats(a.commands);
+  EXPECT_EQ(st.total.n, 2);
+  EXPECT_EQ(st.total.max_us, 1100);
+  EXPECT_EQ(st.total.p50_us, 900);
+  EXPECT_DOUBLE_EQ(st.total.mean_us, 1000.0);
+  EXPECT_NEAR(st.driver_share, 0.25, 1e-12);
+  EXPECT_NEAR(st.tracker_share, 0.40, 1e-12);
+  EXPECT_NEAR(st.monitor_share, 0.35, 1e-12);
+}
+
+TEST(E2eLatency, UndecodableMessageIsCountedAndSkipped) {
+  const std::string path = temp_log("e2e_garbage");
+  write_known_log(path, /*garbage=*/true);
+  const LogReadResult r = read_log(path, LogChannels{});
+  std::filesystem::remove(path);
+  EXPECT_EQ(r.events_read, 17);
+  ASSERT_EQ(r.decode_errors.count("SSM_STATUS"), 1u);
+  EXPECT_EQ(r.decode_errors.at("SSM_STATUS"), 1);
+  const Analysis a = analyse(r.events);
+  EXPECT_EQ(a.commands.size(), 2u);
+  EXPECT_EQ(a.decisions.size(), 2u);
+}
+
+TEST(E2eLatency, MissingFileIsAnError) {
+  EXPECT_THROW(read_log("/nonexistent/e2e.lcm", LogChannels{}), std::runtime_error);
+}
+
+TEST(E2eLatency, FrameWhoseScanIsNotLoggedIsUnmatched) {
+  LogEvents e;
+  e.tracks.push_back({T + 1'500, T + 1'000, {"left"}, {T + 1'000}, 10});  // no SCAN_left event
+  e.statuses.push_back({T + 900, T + 900, -1.0, -1.0});                    // before any frame
+  e.statuses.push_back({T + 1'700, T + 1'600, 600e-6, -1.0});
+  e.commands.push_back({T + 850, T + 800, kStop, 0.0, "start-up"});
+  e.commands.push_back({T + 1'650, T + 1'600, kResume, 0.0, "clear"});
+  const Analysis a = analyse(e);
+  EXPECT_EQ(a.counts.changes, 1);
+  EXPECT_EQ(a.counts.from_scan, 1);
+  EXPECT_EQ(a.counts.unmatched, 1);
+  EXPECT_TRUE(a.commands.empty());
+  EXPECT_TRUE(a.decisions.empty());
+}
+
+TEST(E2eStats, NearestRankPercentiles) {
+  std::vector<std::int64_t> v;
+  for (int i = 100; i >= 1; --i) v.push_back(i);  // unsorted on purpose
+  const Stats s = stats_of(v);
+  EXPECT_EQ(s.n, 100);
+  EXPECT_EQ(s.p50_us, 50);
+  EXPECT_EQ(s.p90_us, 90);
+  EXPECT_EQ(s.p99_us, 99);
+  EXPECT_EQ(s.max_us, 100);
+  EXPECT_EQ(s.min_us, 1);
+  EXPECT_DOUBLE_EQ(s.mean_us, 50.5);
+
+  // n = 10: p99 is rank ceil(9.9) = 10, the maximum; p50 rank 5.
+  const Stats t = stats_of({7, 1, 9, 3, 5, 2, 8, 4, 10, 6});
+  EXPECT_EQ(t.p99_us, 10);
+  EXPECT_EQ(t.p50_us, 5);
+  EXPECT_EQ(t.p90_us, 9);
+
+  const Stats one = stats_of({42});
+  EXPECT_EQ(one.p50_us, 42);
+  EXPECT_EQ(one.p99_us, 42);
+  const Stats none = stats_of({});
+  EXPECT_EQ(none.n, 0);
+  EXPECT_EQ(none.p99_us, 0);
+}
+
+}  // namespace
+}  // namespace ssm::bench
