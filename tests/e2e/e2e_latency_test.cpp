@@ -4,8 +4,10 @@
 #include <lcm/lcm-cpp.hpp>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,7 +23,7 @@ namespace {
 
 class LogBuilder {
  public:
-  explicit LogBuilder(std::string path) : path_(std::move(path)), log_(path_, "w") {}
+  explicit LogBuilder(const std::string& path) : log_(std::make_unique<lcm::LogFile>(path, "w")) {}
   template <typename Msg>
   void put(const std::string& channel, std::int64_t log_us, const Msg& m) {
     std::vector<std::uint8_t> buf(static_cast<std::size_t>(m.getEncodedSize()));
@@ -35,7 +37,7 @@ class LogBuilder {
     ev.channel = channel;
     ev.datalen = static_cast<int32_t>(bytes.size());
     ev.data = bytes.data();
-    ASSERT_EQ(log_.writeEvent(&ev), 0);
+    ASSERT_EQ(log_->writeEvent(&ev), 0);
   }
   void scan(const std::string& id, std::int64_t utime, std::int64_t log_us) {
     ssm::laser_scan_t m{};
@@ -71,11 +73,10 @@ class LogBuilder {
     m.speed_limit_m_s = limit;
     put("SSM_COMMAND", log_us, m);
   }
-  void close() { log_.close(); }
+  void close() { log_.reset(); }  // flushes and closes the file
 
  private:
-  std::string path_;
-  lcm::LogFile log_;
+  std::unique_ptr<lcm::LogFile> log_;
   int64_t n_ = 0;
 };
 

@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# End-to-end latency benchmark, briefly (bench/e2e/run_e2e.sh --seconds 15): the
+# real processes over LCM in this network namespace, then e2e_latency on the log.
+# Asserts that it measured something sane, not the timing target (that is
+# reported by the benchmark, never tested): every frame's first decision is
+# measured for most frames, at least one command change was caused by a scan
+# and measured, the stages add up to the total, percentiles are ordered, and
+# the latency holds no scanner latency (the bench scenario has latency_s 0;
+# with the reference cell's 0.2 s it would be >= 200 ms).
+set -euo pipefail
+BIN=${SSM_BIN:?set SSM_BIN to build/bin}
+SRC=${SSM_SOURCE:?set SSM_SOURCE to the source root}
+for b in ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_health_wait e2e_latency; do
+  [[ -x $BIN/$b ]] || { echo "FAIL: $b not built" >&2; exit 1; }
+done
+work=$(mktemp -d /tmp/ssm_e2e_test.XXXXXX)
+cleanup() { if [[ "${KEEP:-0}" == 1 ]]; then echo "files kept in $work"; else rm -rf "$work"; fi; }
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+seconds=15
+"$SRC/bench/e2e/run_e2e.sh" --seconds $seconds --out "$work/out" --bin "$BIN" --frames 20 >"$work/run.log" 2>&1 ||
+  { tail -40 "$work/run.log"; fail "run_e2e.sh exited non-zero"; }
+for f in trial.lcm e2e.txt e2e.json e2e_samples.csv machine.txt; do
+  [[ -s $work/out/$f ]] || fail "no $f"
+done
+grep -q "^SSM_COMMAND changes caused by a scan (n = " "$work/out/e2e.txt" || fail "no command table"
+grep -q "^Every frame's first decision (SSM_STATUS) (n = " "$work/out/e2e.txt" || fail "no decision table"
+grep -q "driver:  scan utime -> SCAN" "$work/out/e2e.txt" || fail "no driver row"
+cat "$work/out/e2e.txt"
+
+python3 - "$work/out/e2e.json" "$work/out/e2e_samples.csv" $seconds <<'PY'
+import csv, json, sys
+r = json.load(open(sys.argv[1])); seconds = float(sys.argv[3])
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok: sys.exit(1)
+c = r["counts"]
+# Frames come at 25 Hz once both drivers run; allow for start-up and a loaded machine.
+check(r["decisions"]["n"] >= 0.5 * 25 * seconds, f"decisions measured: {r['decisions']['n']} (>= {0.5*25*seconds:.0f})")
+check(r["decisions"]["n"] <= c["frames"], "at most one decision sample per TRACKS frame")
+check(c["from_scan"] >= 1 and r["commands"]["n"] >= 1, f"scan-caused command changes measured: {r['commands']['n']}")
+check(c["changes"] == c["from_scan"] + c["not_from_scan"] + c["no_status"], "every change classified once")
+check(r["commands"]["n"] == c["from_scan"] - c["unmatched"], "every scan-caused change measured or counted unmatched")
+for kind in ("commands", "decisions"):
+    st = r[kind]["stages"]
+    parts = st["driver"]["mean_us"] + st["tracker"]["mean_us"] + st["monitor"]["mean_us"]
+    check(abs(parts - st["total"]["mean_us"]) <= 1.0, f"{kind}: stages add up to the total ({parts:.1f} vs {st['total']['mean_us']:.1f} us)")
+    for name, s in st.items():
+        check(s["min_us"] <= s["p50_us"] <= s["p90_us"] <= s["p99_us"] <= s["max_us"], f"{kind}.{name}: percentiles ordered")
+    check(0 < st["total"]["p50_us"] < 100_000, f"{kind}: median total {st['total']['p50_us']} us: no scanner latency in it")
+    check(st["from_oldest_scan"]["p50_us"] >= st["total"]["p50_us"], f"{kind}: the oldest scan of a frame is older")
+    share = r[kind]["share"]
+    check(abs(share["driver"] + share["tracker"] + share["monitor"] - 1.0) < 1e-3, f"{kind}: shares add up to 1")
+rows = list(csv.DictReader(open(sys.argv[2])))
+check(len(rows) == r["commands"]["n"] + r["decisions"]["n"], f"CSV has every sample ({len(rows)})")
+check(all(int(x["total_us"]) == int(x["driver_us"]) + int(x["tracker_us"]) + int(x["monitor_us"]) for x in rows),
+      "per sample: driver + tracker + monitor = total")
+PY
+echo PASS
