@@ -60,6 +60,8 @@ std::optional<LatencySample> sample_for(const Index& index, std::int64_t frame_u
   x.from_oldest_us = out_log_us - x.oldest_scan_utime;
   x.tracker_cpu_us = t->processing_time_us;
   x.monitor_wait_us = decision_utime - t->log_us;
+  x.to_decision_us = decision_utime - *newest;
+  x.nscans = static_cast<int>(t->scan_utimes.size());
   x.output_log_us = out_log_us;
   x.trigger = std::move(trigger);
   return x;
@@ -88,6 +90,7 @@ Analysis analyse(const LogEvents& log) {
   const Index index(log);
   a.counts.frames = static_cast<int>(log.tracks.size());
   a.counts.commands = static_cast<int>(log.commands.size());
+  for (const auto& t : log.tracks) a.counts.scanners = std::max(a.counts.scanners, static_cast<int>(t.scan_ids.size()));
 
   // Every frame's first decision.
   std::set<std::int64_t> decided;
@@ -139,6 +142,8 @@ Analysis analyse(const LogEvents& log) {
     x->op = c.op;
     a.commands.push_back(std::move(*x));
   }
+  for (auto* v : {&a.commands, &a.decisions})
+    for (auto& x : *v) x.complete = x.nscans == a.counts.scanners;
   return a;
 }
 
@@ -180,6 +185,16 @@ StageStats stage_stats(const std::vector<LatencySample>& samples) {
   st.from_oldest = field(&LatencySample::from_oldest_us);
   st.tracker_cpu = field(&LatencySample::tracker_cpu_us);
   st.monitor_wait = field(&LatencySample::monitor_wait_us);
+  st.to_decision = field(&LatencySample::to_decision_us);
+  std::vector<std::int64_t> complete;
+  for (const auto& x : samples) {
+    if (x.complete)
+      complete.push_back(x.total_us);
+    else
+      ++st.incomplete;
+    if (x.monitor_wait_us < 0) ++st.logger_late;
+  }
+  st.total_complete = stats_of(std::move(complete));
   if (st.total.mean_us > 0.0) {
     st.driver_share = st.driver.mean_us / st.total.mean_us;
     st.tracker_share = st.tracker.mean_us / st.total.mean_us;

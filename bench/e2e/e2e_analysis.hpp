@@ -77,6 +77,10 @@ struct LatencySample {
   std::int64_t from_oldest_us = 0;   // output event - oldest scan utime (includes frame assembly)
   std::int64_t tracker_cpu_us = 0;   // track_list_t.processing_time_us
   std::int64_t monitor_wait_us = 0;  // decision time - TRACKS event (LCM hop, queueing)
+  std::int64_t to_decision_us = 0;   // decision time - newest scan utime: message stamps only,
+                                     // no logger receive delay in it (publishing follows within us)
+  int nscans = 0;                    // scans in the frame
+  bool complete = false;             // every scanner in the frame (else it waited out max_wait)
   std::int64_t output_log_us = 0;    // event time of the command or status
   std::string trigger;               // "tracks" or "occlusion"
   std::int8_t op = -1;               // command op (-1 for a status sample)
@@ -91,6 +95,7 @@ struct Counts {
   int unmatched = 0;           // caused by a frame, but its TRACKS or SCAN not in the log
   int frames = 0;              // TRACKS frames in the log
   int frames_decided = 0;      // frames with a first decision in the log
+  int scanners = 0;            // most scans in any frame: a frame with fewer is incomplete
 };
 
 struct Analysis {
@@ -114,7 +119,10 @@ std::int64_t percentile_nearest_rank(const std::vector<std::int64_t>& sorted, do
 
 // The four stages and the extras of a sample set.
 struct StageStats {
-  Stats total, driver, tracker, monitor, from_oldest, tracker_cpu, monitor_wait;
+  Stats total, driver, tracker, monitor, from_oldest, tracker_cpu, monitor_wait, to_decision;
+  Stats total_complete;  // total over the samples from complete frames only
+  int incomplete = 0;    // samples from frames that lacked a scanner
+  int logger_late = 0;   // samples whose TRACKS event is later than the monitor's decision time
   // Share of the mean total spent in each stage (the means add up exactly).
   double driver_share = 0.0, tracker_share = 0.0, monitor_share = 0.0;
 };

@@ -45,6 +45,10 @@ void section(std::ostream& out, const std::string& title, const std::string& out
   row(out, "  (tracker CPU per frame)", st.tracker_cpu, "");
   row(out, "  (monitor: TRACKS -> decision)", st.monitor_wait, "");
   row(out, "  (from the frame's oldest scan)", st.from_oldest, "");
+  row(out, "(scan utime -> decision time)", st.to_decision, "");
+  row(out, "(total, complete frames only)", st.total_complete, "");
+  out << "  frames without every scanner (released by the wait): " << st.incomplete
+      << "; TRACKS logged after the monitor had decided on it: " << st.logger_late << '\n';
 }
 
 void json_stats(std::ostream& out, const Stats& s) {
@@ -65,7 +69,8 @@ void json_section(std::ostream& out, const std::vector<LatencySample>& samples, 
       {"total", &st.total},           {"driver", &st.driver},
       {"tracker", &st.tracker},       {"monitor", &st.monitor},
       {"tracker_cpu", &st.tracker_cpu}, {"monitor_wait", &st.monitor_wait},
-      {"from_oldest_scan", &st.from_oldest}};
+      {"from_oldest_scan", &st.from_oldest}, {"to_decision", &st.to_decision},
+      {"total_complete_frames", &st.total_complete}};
   bool first = true;
   for (const auto& [name, s] : stages) {
     out << (first ? "" : ", ") << '"' << name << "\": ";
@@ -75,7 +80,8 @@ void json_section(std::ostream& out, const std::vector<LatencySample>& samples, 
   char b[160];
   std::snprintf(b, sizeof b, "}, \"share\": {\"driver\": %.4f, \"tracker\": %.4f, \"monitor\": %.4f}", st.driver_share,
                 st.tracker_share, st.monitor_share);
-  out << b << ", \"p99_meets_target\": "
+  out << b << ", \"incomplete\": " << st.incomplete << ", \"logger_late\": " << st.logger_late
+      << ", \"p99_meets_target\": "
       << (samples.empty() ? "null" : (st.total.p99_us <= target_us ? "true" : "false")) << '}';
 }
 
@@ -130,7 +136,7 @@ void write_json(std::ostream& out, const ReportInfo& info, const Analysis& a) {
       << ",\n \"counts\": {\"commands\": " << c.commands << ", \"changes\": " << c.changes
       << ", \"from_scan\": " << c.from_scan << ", \"not_from_scan\": " << c.not_from_scan
       << ", \"no_status\": " << c.no_status << ", \"unmatched\": " << c.unmatched << ", \"frames\": " << c.frames
-      << ", \"frames_decided\": " << c.frames_decided << "},\n \"commands\": ";
+      << ", \"frames_decided\": " << c.frames_decided << ", \"scanners\": " << c.scanners << "},\n \"commands\": ";
   json_section(out, a.commands, info.target_p99_us);
   out << ",\n \"decisions\": ";
   json_section(out, a.decisions, info.target_p99_us);
@@ -139,12 +145,13 @@ void write_json(std::ostream& out, const ReportInfo& info, const Analysis& a) {
 
 void write_csv(std::ostream& out, const Analysis& a) {
   out << "kind,trigger,op,scanner_id,frame_utime,total_us,driver_us,tracker_us,monitor_us,from_oldest_us,"
-         "tracker_cpu_us,monitor_wait_us\n";
+         "tracker_cpu_us,monitor_wait_us,to_decision_us,nscans\n";
   auto lines = [&](const char* kind, const std::vector<LatencySample>& v) {
     for (const auto& x : v)
       out << kind << ',' << x.trigger << ',' << static_cast<int>(x.op) << ',' << x.scanner_id << ',' << x.frame_utime
           << ',' << x.total_us << ',' << x.driver_us << ',' << x.tracker_us << ',' << x.monitor_us << ','
-          << x.from_oldest_us << ',' << x.tracker_cpu_us << ',' << x.monitor_wait_us << '\n';
+          << x.from_oldest_us << ',' << x.tracker_cpu_us << ',' << x.monitor_wait_us << ','
+          << x.to_decision_us << ',' << x.nscans << '\n';
   };
   lines("command", a.commands);
   lines("decision", a.decisions);

@@ -149,6 +149,9 @@ TEST(E2eLatency, MatchesCommandChangesToTheFramesThatCausedThem) {
   EXPECT_EQ(stop.from_oldest_us, 20'900);
   EXPECT_EQ(stop.monitor_wait_us, 150);
   EXPECT_EQ(stop.tracker_cpu_us, 200);
+  EXPECT_EQ(stop.to_decision_us, 800);  // decision time - newest scan utime
+  EXPECT_EQ(stop.nscans, 2);
+  EXPECT_TRUE(stop.complete);
   const LatencySample& slow = a.commands[1];
   EXPECT_EQ(slow.trigger, "occlusion");
   EXPECT_EQ(slow.op, kSlow);
@@ -174,6 +177,33 @@ TEST(E2eLatency, MatchesCommandChangesToTheFramesThatCausedThem) {
   EXPECT_NEAR(st.driver_share, 0.25, 1e-12);
   EXPECT_NEAR(st.tracker_share, 0.40, 1e-12);
   EXPECT_NEAR(st.monitor_share, 0.35, 1e-12);
+}
+
+// A frame with one of two scanners (released by the tracker's wait) is measured
+// but set apart; a TRACKS event logged after the monitor decided on it is counted.
+TEST(E2eLatency, IncompleteFramesAndLateLoggerAreCounted) {
+  LogEvents e;
+  e.scans = {{T + 100, "left", T + 0}, {T + 20'100, "right", T + 20'000}, {T + 40'200, "left", T + 40'000}};
+  e.tracks.push_back({T + 20'400, T + 20'000, {"left", "right"}, {T + 0, T + 20'000}, 50});
+  e.tracks.push_back({T + 70'300, T + 40'000, {"left"}, {T + 40'000}, 50});  // waited 30 ms
+  e.statuses.push_back({T + 20'600, T + 20'500, 500e-6, -1.0});   // complete: total 600
+  e.statuses.push_back({T + 70'500, T + 70'200, 30'200e-6, -1.0});  // decided 100 us before it was logged
+  const Analysis a = analyse(e);
+  EXPECT_EQ(a.counts.scanners, 2);
+  ASSERT_EQ(a.decisions.size(), 2u);
+  EXPECT_TRUE(a.decisions[0].complete);
+  EXPECT_EQ(a.decisions[0].total_us, 600);
+  EXPECT_FALSE(a.decisions[1].complete);
+  EXPECT_EQ(a.decisions[1].tracker_us, 30'100);
+  EXPECT_EQ(a.decisions[1].total_us, 30'500);
+  EXPECT_EQ(a.decisions[1].monitor_wait_us, -100);
+  const StageStats st = stage_stats(a.decisions);
+  EXPECT_EQ(st.incomplete, 1);
+  EXPECT_EQ(st.logger_late, 1);
+  EXPECT_EQ(st.total.max_us, 30'500);
+  EXPECT_EQ(st.total_complete.n, 1);
+  EXPECT_EQ(st.total_complete.max_us, 600);
+  EXPECT_EQ(st.to_decision.p50_us, 500);
 }
 
 TEST(E2eLatency, UndecodableMessageIsCountedAndSkipped) {
