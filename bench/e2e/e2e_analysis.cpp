@@ -85,12 +85,18 @@ std::optional<std::size_t> status_of(const std::multimap<std::int64_t, std::size
 
 }  // namespace
 
-Analysis analyse(const LogEvents& log) {
+Analysis analyse(const LogEvents& log, std::int64_t warmup_us) {
   Analysis a;
   const Index index(log);
   a.counts.frames = static_cast<int>(log.tracks.size());
   a.counts.commands = static_cast<int>(log.commands.size());
   for (const auto& t : log.tracks) a.counts.scanners = std::max(a.counts.scanners, static_cast<int>(t.scan_ids.size()));
+  for (const auto& t : log.tracks)
+    if (static_cast<int>(t.scan_ids.size()) == a.counts.scanners) {
+      a.counts.measured_from_utime = t.utime + warmup_us;
+      break;
+    }
+  const auto in_warmup = [&](const LatencySample& x) { return x.frame_utime < a.counts.measured_from_utime; };
 
   // Every frame's first decision.
   std::set<std::int64_t> decided;
@@ -98,7 +104,12 @@ Analysis analyse(const LogEvents& log) {
     if (!has_age(s.tracks_age_s)) continue;
     const std::int64_t frame = input_utime(s.utime, s.tracks_age_s);
     if (!decided.insert(frame).second) continue;
-    if (auto x = sample_for(index, frame, s.log_us, s.utime, "tracks")) a.decisions.push_back(std::move(*x));
+    auto x = sample_for(index, frame, s.log_us, s.utime, "tracks");
+    if (!x) continue;
+    if (in_warmup(*x))
+      ++a.counts.warmup_decisions;
+    else
+      a.decisions.push_back(std::move(*x));
   }
   a.counts.frames_decided = static_cast<int>(a.decisions.size());
 
@@ -140,7 +151,10 @@ Analysis analyse(const LogEvents& log) {
       continue;
     }
     x->op = c.op;
-    a.commands.push_back(std::move(*x));
+    if (in_warmup(*x))
+      ++a.counts.warmup_commands;
+    else
+      a.commands.push_back(std::move(*x));
   }
   for (auto* v : {&a.commands, &a.decisions})
     for (auto& x : *v) x.complete = x.nscans == a.counts.scanners;

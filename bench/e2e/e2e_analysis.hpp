@@ -96,6 +96,9 @@ struct Counts {
   int frames = 0;              // TRACKS frames in the log
   int frames_decided = 0;      // frames with a first decision in the log
   int scanners = 0;            // most scans in any frame: a frame with fewer is incomplete
+  int warmup_commands = 0;     // scan-caused changes in the warm-up, not measured
+  int warmup_decisions = 0;    // frames in the warm-up, not measured
+  std::int64_t measured_from_utime = 0;  // first frame utime measured (after the warm-up)
 };
 
 struct Analysis {
@@ -104,7 +107,10 @@ struct Analysis {
   Counts counts;
 };
 
-Analysis analyse(const LogEvents& log);
+// warmup_us: samples whose frame is older than the first frame with every
+// scanner plus this are counted (Counts::warmup_*) but not measured: the
+// drivers' clock-offset estimates settle over the first scans.
+Analysis analyse(const LogEvents& log, std::int64_t warmup_us = 0);
 
 // ------------------------------------------------------------- statistics
 struct Stats {

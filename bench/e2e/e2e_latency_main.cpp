@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   std::string log_path, json_path, csv_path;
   LogChannels ch;
   double target_ms = 2.0;
+  double warmup_s = 2.0;
   app.add_option("LOG", log_path, "LCM log of a pipeline run (ssm_logger)")->required()->check(CLI::ExistingFile);
   app.add_option("--json", json_path, "write the results as JSON to this file ('-' for stdout)");
   app.add_option("--csv", csv_path, "write every sample to this CSV file");
@@ -29,6 +30,10 @@ int main(int argc, char** argv) {
   app.add_option("--target-p99-ms", target_ms, "p99 target reported against (SPEC section 14)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  app.add_option("--warmup-s", warmup_s,
+                 "not measured: frames before the first one with every scanner plus this (clock offsets settle)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -37,7 +42,7 @@ int main(int argc, char** argv) {
   }
   try {
     const LogReadResult r = read_log(log_path, ch);
-    const Analysis a = analyse(r.events);
+    const Analysis a = analyse(r.events, std::llround(warmup_s * 1e6));
     ReportInfo info;
     info.log_path = log_path;
     info.duration_s = static_cast<double>(r.last_us - r.first_us) / 1e6;
@@ -47,6 +52,7 @@ int main(int argc, char** argv) {
       std::cerr << "e2e_latency: " << log_path << ": " << n << " undecodable message(s) on " << c << '\n';
     }
     info.target_p99_us = std::llround(target_ms * 1000.0);
+    info.warmup_s = warmup_s;
     write_table(std::cout, info, a);
     if (!json_path.empty()) {
       if (json_path == "-") {

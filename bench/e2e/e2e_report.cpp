@@ -116,7 +116,10 @@ void write_table(std::ostream& out, const ReportInfo& info, const Analysis& a) {
   out << "commands: " << c.commands << ", changes: " << c.changes << " (caused by a scan: " << c.from_scan << ", "
       << occ << " of them via OCCLUSION; robot input or timer: " << c.not_from_scan
       << "; without a status: " << c.no_status << "; frame or scan not in the log: " << c.unmatched << ")\n";
-  out << "TRACKS frames: " << c.frames << ", with a decision in the log: " << c.frames_decided << "\n\n";
+  std::snprintf(b, sizeof b, "%.1f", info.warmup_s);
+  out << "TRACKS frames: " << c.frames << ", measured: " << c.frames_decided << "; warm-up (first " << b
+      << " s after the first frame with all " << c.scanners << " scanners) not measured: " << c.warmup_decisions
+      << " frames, " << c.warmup_commands << " command changes\n\n";
   section(out, "SSM_COMMAND changes caused by a scan", "SSM_COMMAND", a.commands);
   out << '\n';
   section(out, "Every frame's first decision (SSM_STATUS)", "SSM_STATUS", a.decisions);
@@ -136,7 +139,9 @@ void write_json(std::ostream& out, const ReportInfo& info, const Analysis& a) {
       << ",\n \"counts\": {\"commands\": " << c.commands << ", \"changes\": " << c.changes
       << ", \"from_scan\": " << c.from_scan << ", \"not_from_scan\": " << c.not_from_scan
       << ", \"no_status\": " << c.no_status << ", \"unmatched\": " << c.unmatched << ", \"frames\": " << c.frames
-      << ", \"frames_decided\": " << c.frames_decided << ", \"scanners\": " << c.scanners << "},\n \"commands\": ";
+      << ", \"frames_decided\": " << c.frames_decided << ", \"scanners\": " << c.scanners
+      << ", \"warmup_s\": " << info.warmup_s << ", \"warmup_decisions\": " << c.warmup_decisions
+      << ", \"warmup_commands\": " << c.warmup_commands << "},\n \"commands\": ";
   json_section(out, a.commands, info.target_p99_us);
   out << ",\n \"decisions\": ";
   json_section(out, a.decisions, info.target_p99_us);

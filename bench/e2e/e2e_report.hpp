@@ -13,7 +13,8 @@ struct ReportInfo {
   double duration_s = 0.0;
   std::int64_t events = 0;
   int decode_errors = 0;
-  std::int64_t target_p99_us = 2000;  // SPEC section 14: p99 <= 2 ms of software latency
+  std::int64_t target_p99_us = 2000;
+  double warmup_s = 0.0;  // SPEC section 14: p99 <= 2 ms of software latency
 };
 
 void write_table(std::ostream& out, const ReportInfo& info, const Analysis& a);

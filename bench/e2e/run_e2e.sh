@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # run_e2e.sh [--seconds N] [--out DIR] [--mode static|dynamic|directional]
-#            [--tracker legs|pcl] [--frames N] [--bin DIR]
+#            [--tracker legs|pcl] [--frames N] [--bin DIR] [--rt]
 #
 # End-to-end latency benchmark (SPEC section 14; bench/e2e/README.md): the real
 # processes (ssm_sim, two scanner_drivers, tracker, ssm_monitor, robot_bridge,
@@ -10,6 +10,8 @@
 #   1. background: ssm_sim --empty + drivers + tracker --record-background
 #   2. the pipeline and the logger for N seconds of scenario (default 60)
 #   3. stop everything (the robot first), then e2e_latency on the log.
+# --rt starts the pipeline and the logger under SCHED_FIFO (chrt -f 20, inherited
+# by every process), as a cell would run its safety pipeline beside other work.
 # Leaves DIR/trial.lcm, DIR/e2e.txt (the table), DIR/e2e.json, DIR/e2e_samples.csv,
 # DIR/scenario.yaml, DIR/machine.txt (load average before/after) and one log per
 # process in DIR/processes/. Exit: 0 measured; 1 a process crashed or nothing was
@@ -20,7 +22,7 @@ root=$(cd "$here/../.." && pwd)
 usage() { sed -n '2,3p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 die() { echo "run_e2e.sh: $*" >&2; exit 2; }
 
-seconds=60 outdir="" mode=static tracker=legs frames=30 bin=${SSM_BIN:-$root/build/bin}
+seconds=60 outdir="" mode=static tracker=legs frames=30 bin=${SSM_BIN:-$root/build/bin} rt=0
 while [[ $# -gt 0 ]]; do
   case $1 in
     --seconds) seconds=${2:?--seconds needs a value}; shift 2 ;;
@@ -29,6 +31,7 @@ while [[ $# -gt 0 ]]; do
     --tracker) tracker=${2:?--tracker needs a value}; shift 2 ;;
     --frames) frames=${2:?--frames needs a value}; shift 2 ;;
     --bin) bin=${2:?--bin needs a value}; shift 2 ;;
+    --rt) rt=1; shift ;;
     -h|--help) usage ;;
     *) die "unknown argument '$1'" ;;
   esac
@@ -49,7 +52,7 @@ if [[ "${SSM_IN_NETNS:-}" != 1 ]]; then
     ip link set lo multicast on
     ip route add 224.0.0.0/4 dev lo
     exec "$@"' run_e2e "$0" --seconds "$seconds" --out "$outdir" --mode "$mode" --tracker "$tracker" \
-      --frames "$frames" --bin "$bin"
+      --frames "$frames" --bin "$bin" $([[ $rt == 1 ]] && echo --rt)
 fi
 
 missing=()
@@ -58,6 +61,11 @@ for b in ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_
 done
 [[ ${#missing[@]} -eq 0 ]] || die "missing binaries in $bin: ${missing[*]} (cmake --build build --target ${missing[*]})"
 python3 -c 'import yaml' 2>/dev/null || die "python3 with PyYAML is needed"
+rt_prefix=()
+if [[ $rt == 1 ]]; then
+  chrt -f 20 true 2>/dev/null || die "--rt: cannot set SCHED_FIFO here (chrt -f 20 failed)"
+  rt_prefix=(chrt -f 20)
+fi
 
 # The scenario: the base file's cycle repeated to cover the run, plus 10 s so
 # that the sim outlives the stop; the robot model by absolute path.
@@ -99,8 +107,9 @@ stop_all() {
 }
 trap stop_all EXIT
 
-{ echo "machine: $(nproc) cores, $(uname -sr)"; echo "before: $(uptime)"; } >"$outdir/machine.txt"
-echo "== e2e latency: $seconds s, mode $mode, tracker $tracker -> $outdir"
+{ echo "machine: $(nproc) cores, $(uname -sr); run: --seconds $seconds --mode $mode --tracker $tracker$([[ $rt == 1 ]] && echo ' --rt')"
+  echo "before: $(uptime)"; } >"$outdir/machine.txt"
+echo "== e2e latency: $seconds s, mode $mode, tracker $tracker$([[ $rt == 1 ]] && echo ', SCHED_FIFO') -> $outdir"
 echo "-- background ($frames frames per scanner)"
 if ! "${launch[@]}" "${bg_cfg[@]}" start >/dev/null ||
    ! "${launch[@]}" "${bg_cfg[@]}" wait tracker_bg --timeout-s 60 >/dev/null; then
@@ -111,7 +120,7 @@ fi
 [[ -s $outdir/background.yaml ]] || { echo "run_e2e.sh: no background written" >&2; exit 1; }
 
 echo "-- pipeline"
-if ! "${launch[@]}" "${trial_cfg[@]}" start >/dev/null; then
+if ! "${rt_prefix[@]}" "${launch[@]}" "${trial_cfg[@]}" start >/dev/null; then
   echo "run_e2e.sh: the pipeline did not start; logs in $outdir/processes/trial" >&2
   exit 1
 fi

@@ -204,6 +204,13 @@ TEST(E2eLatency, IncompleteFramesAndLateLoggerAreCounted) {
   EXPECT_EQ(st.total_complete.n, 1);
   EXPECT_EQ(st.total_complete.max_us, 600);
   EXPECT_EQ(st.to_decision.p50_us, 500);
+
+  // Warm-up 10 ms after the first complete frame (T+20000): that frame is not measured.
+  const Analysis w = analyse(e, 10'000);
+  EXPECT_EQ(w.counts.measured_from_utime, T + 30'000);
+  EXPECT_EQ(w.counts.warmup_decisions, 1);
+  ASSERT_EQ(w.decisions.size(), 1u);
+  EXPECT_EQ(w.decisions[0].frame_utime, T + 40'000);
 }
 
 TEST(E2eLatency, UndecodableMessageIsCountedAndSkipped) {

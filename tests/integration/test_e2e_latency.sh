@@ -41,7 +41,8 @@ check(r["decisions"]["n"] >= 0.5 * 25 * seconds, f"decisions measured: {r['decis
 check(r["decisions"]["n"] <= c["frames"], "at most one decision sample per TRACKS frame")
 check(c["from_scan"] >= 1 and r["commands"]["n"] >= 1, f"scan-caused command changes measured: {r['commands']['n']}")
 check(c["changes"] == c["from_scan"] + c["not_from_scan"] + c["no_status"], "every change classified once")
-check(r["commands"]["n"] == c["from_scan"] - c["unmatched"], "every scan-caused change measured or counted unmatched")
+check(r["commands"]["n"] == c["from_scan"] - c["unmatched"] - c["warmup_commands"],
+      "every scan-caused change measured, in the warm-up or counted unmatched")
 for kind in ("commands", "decisions"):
     st = r[kind]["stages"]
     parts = st["driver"]["mean_us"] + st["tracker"]["mean_us"] + st["monitor"]["mean_us"]
