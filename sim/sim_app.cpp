@@ -1,6 +1,7 @@
 #include "sim_app.hpp"
 
 #include <poll.h>
+#include <time.h>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -85,9 +86,12 @@ bool SimApp::run_once() {
   for (const auto& s : scanners_) s->add_poll_fds(fds);
   robot_->add_poll_fds(fds);
   const double wait_s = std::clamp(next - t, 0.0, 0.05);
-  // Round up to whole milliseconds so that we wake at or after the event, not just before.
-  const int wait_ms = static_cast<int>(std::ceil(wait_s * 1000.0));
-  ::poll(fds.data(), fds.size(), wait_ms);
+  // Sleep to the microsecond (ppoll, not poll's whole milliseconds): a scanner's
+  // telegram leaves at its scan instant, not up to 1 ms after it, which would
+  // show as driver latency in bench/e2e. Rounded up: wake at or after the event.
+  const auto wait_us = static_cast<long>(std::ceil(wait_s * 1e6));
+  const timespec wait_ts{wait_us / 1'000'000, (wait_us % 1'000'000) * 1000};
+  ::ppoll(fds.data(), fds.size(), &wait_ts, nullptr);
 
   t = elapsed_s();
   for (auto& s : scanners_) s->service();
