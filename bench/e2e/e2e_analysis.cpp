@@ -85,7 +85,7 @@ std::optional<std::size_t> status_of(const std::multimap<std::int64_t, std::size
 
 }  // namespace
 
-Analysis analyse(const LogEvents& log, std::int64_t warmup_us) {
+Analysis analyse(const LogEvents& log, std::int64_t warmup_us, const std::vector<Interval>& stalls) {
   Analysis a;
   const Index index(log);
   a.counts.frames = static_cast<int>(log.tracks.size());
@@ -157,7 +157,12 @@ Analysis analyse(const LogEvents& log, std::int64_t warmup_us) {
       a.commands.push_back(std::move(*x));
   }
   for (auto* v : {&a.commands, &a.decisions})
-    for (auto& x : *v) x.complete = x.nscans == a.counts.scanners;
+    for (auto& x : *v) {
+      x.complete = x.nscans == a.counts.scanners;
+      x.stalled = std::any_of(stalls.begin(), stalls.end(), [&](const Interval& i) {
+        return i.start_us < x.output_log_us && i.end_us > x.frame_utime;
+      });
+    }
   return a;
 }
 
@@ -200,8 +205,12 @@ StageStats stage_stats(const std::vector<LatencySample>& samples) {
   st.tracker_cpu = field(&LatencySample::tracker_cpu_us);
   st.monitor_wait = field(&LatencySample::monitor_wait_us);
   st.to_decision = field(&LatencySample::to_decision_us);
-  std::vector<std::int64_t> complete;
+  std::vector<std::int64_t> complete, no_stall;
   for (const auto& x : samples) {
+    if (x.stalled)
+      ++st.stalled;
+    else
+      no_stall.push_back(x.total_us);
     if (x.complete)
       complete.push_back(x.total_us);
     else
@@ -209,6 +218,7 @@ StageStats stage_stats(const std::vector<LatencySample>& samples) {
     if (x.monitor_wait_us < 0) ++st.logger_late;
   }
   st.total_complete = stats_of(std::move(complete));
+  st.total_no_stall = stats_of(std::move(no_stall));
   if (st.total.mean_us > 0.0) {
     st.driver_share = st.driver.mean_us / st.total.mean_us;
     st.tracker_share = st.tracker.mean_us / st.total.mean_us;

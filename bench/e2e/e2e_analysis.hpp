@@ -81,6 +81,7 @@ struct LatencySample {
                                      // no logger receive delay in it (publishing follows within us)
   int nscans = 0;                    // scans in the frame
   bool complete = false;             // every scanner in the frame (else it waited out max_wait)
+  bool stalled = false;              // a machine stall (stall_probe.py) overlaps [frame_utime, output]
   std::int64_t output_log_us = 0;    // event time of the command or status
   std::string trigger;               // "tracks" or "occlusion"
   std::int8_t op = -1;               // command op (-1 for a status sample)
@@ -107,10 +108,16 @@ struct Analysis {
   Counts counts;
 };
 
+// A time interval, us since the epoch (a machine stall seen by stall_probe.py).
+struct Interval {
+  std::int64_t start_us = 0, end_us = 0;
+};
+
 // warmup_us: samples whose frame is older than the first frame with every
 // scanner plus this are counted (Counts::warmup_*) but not measured: the
 // drivers' clock-offset estimates settle over the first scans.
-Analysis analyse(const LogEvents& log, std::int64_t warmup_us = 0);
+// stalls: samples whose path overlaps one are marked `stalled` (still measured).
+Analysis analyse(const LogEvents& log, std::int64_t warmup_us = 0, const std::vector<Interval>& stalls = {});
 
 // ------------------------------------------------------------- statistics
 struct Stats {
@@ -127,6 +134,8 @@ std::int64_t percentile_nearest_rank(const std::vector<std::int64_t>& sorted, do
 struct StageStats {
   Stats total, driver, tracker, monitor, from_oldest, tracker_cpu, monitor_wait, to_decision;
   Stats total_complete;  // total over the samples from complete frames only
+  Stats total_no_stall;  // total over the samples that no machine stall overlaps
+  int stalled = 0;       // samples a machine stall overlaps
   int incomplete = 0;    // samples from frames that lacked a scanner
   int logger_late = 0;   // samples whose TRACKS event is later than the monitor's decision time
   // Share of the mean total spent in each stage (the means add up exactly).

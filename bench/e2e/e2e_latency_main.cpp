@@ -5,6 +5,7 @@
 // read or holds no measurable frame; 2 on bad usage.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -16,7 +17,7 @@
 int main(int argc, char** argv) {
   using namespace ssm::bench;
   CLI::App app{"End-to-end latency from a log: scan utime -> SSM_COMMAND / SSM_STATUS, per stage."};
-  std::string log_path, json_path, csv_path;
+  std::string log_path, json_path, csv_path, stalls_path;
   LogChannels ch;
   double target_ms = 2.0;
   double warmup_s = 2.0;
@@ -30,6 +31,8 @@ int main(int argc, char** argv) {
   app.add_option("--target-p99-ms", target_ms, "p99 target reported against (SPEC section 14)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  app.add_option("--stalls", stalls_path, "machine stalls from stall_probe.py: overlapping samples set apart")
+      ->check(CLI::ExistingFile);
   app.add_option("--warmup-s", warmup_s,
                  "not measured: frames before the first one with every scanner plus this (clock offsets settle)")
       ->capture_default_str()
@@ -42,7 +45,8 @@ int main(int argc, char** argv) {
   }
   try {
     const LogReadResult r = read_log(log_path, ch);
-    const Analysis a = analyse(r.events, std::llround(warmup_s * 1e6));
+    const std::vector<Interval> stalls = stalls_path.empty() ? std::vector<Interval>{} : read_stalls(stalls_path);
+    const Analysis a = analyse(r.events, std::llround(warmup_s * 1e6), stalls);
     ReportInfo info;
     info.log_path = log_path;
     info.duration_s = static_cast<double>(r.last_us - r.first_us) / 1e6;
@@ -53,6 +57,9 @@ int main(int argc, char** argv) {
     }
     info.target_p99_us = std::llround(target_ms * 1000.0);
     info.warmup_s = warmup_s;
+    info.stalls = static_cast<int>(stalls.size());
+    for (const auto& i : stalls) info.stall_max_us = std::max(info.stall_max_us, i.end_us - i.start_us);
+    info.stall_probe = !stalls_path.empty();
     write_table(std::cout, info, a);
     if (!json_path.empty()) {
       if (json_path == "-") {

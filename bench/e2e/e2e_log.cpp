@@ -2,6 +2,8 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "ssm/laser_scan_t.hpp"
@@ -48,6 +50,23 @@ LogReadResult read_log(const std::string& path, const LogChannels& ch) {
     if (!ok) ++r.decode_errors[c];
   }
   return r;
+}
+
+std::vector<Interval> read_stalls(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open stall file '" + path + "'");
+  std::vector<Interval> v;
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream is(line);
+    Interval i;
+    std::string rest;
+    if (!(is >> i.start_us >> i.end_us) || (is >> rest) || i.end_us < i.start_us)
+      throw std::runtime_error(path + ":" + std::to_string(n) + ": want 'start_us end_us', got '" + line + "'");
+    v.push_back(i);
+  }
+  return v;
 }
 
 }  // namespace ssm::bench

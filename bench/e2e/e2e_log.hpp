@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "e2e_analysis.hpp"
 
@@ -27,5 +28,9 @@ struct LogReadResult {
 
 // Throws std::runtime_error when the file cannot be opened as an LCM log.
 LogReadResult read_log(const std::string& path, const LogChannels& channels);
+
+// stall_probe.py output: "start_us end_us" per line, '#' comments. Throws
+// std::runtime_error naming the file and line of a malformed line.
+std::vector<Interval> read_stalls(const std::string& path);
 
 }  // namespace ssm::bench

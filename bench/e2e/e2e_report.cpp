@@ -34,7 +34,7 @@ void row(std::ostream& out, const std::string& name, const Stats& s, const std::
 }
 
 void section(std::ostream& out, const std::string& title, const std::string& out_name,
-             const std::vector<LatencySample>& samples) {
+             const std::vector<LatencySample>& samples, bool stall_probe) {
   const StageStats st = stage_stats(samples);
   out << title << " (n = " << samples.size() << ")\n";
   out << "  " << pad("stage [ms]", 34) << "     p50      p90      p99      max     mean   share\n";
@@ -47,6 +47,7 @@ void section(std::ostream& out, const std::string& title, const std::string& out
   row(out, "  (from the frame's oldest scan)", st.from_oldest, "");
   row(out, "(scan utime -> decision time)", st.to_decision, "");
   row(out, "(total, complete frames only)", st.total_complete, "");
+  if (stall_probe) row(out, "(total, no machine stall in the path)", st.total_no_stall, "");
   out << "  frames without every scanner (released by the wait): " << st.incomplete
       << "; TRACKS logged after the monitor had decided on it: " << st.logger_late << '\n';
 }
@@ -70,7 +71,7 @@ void json_section(std::ostream& out, const std::vector<LatencySample>& samples, 
       {"tracker", &st.tracker},       {"monitor", &st.monitor},
       {"tracker_cpu", &st.tracker_cpu}, {"monitor_wait", &st.monitor_wait},
       {"from_oldest_scan", &st.from_oldest}, {"to_decision", &st.to_decision},
-      {"total_complete_frames", &st.total_complete}};
+      {"total_complete_frames", &st.total_complete}, {"total_no_stall", &st.total_no_stall}};
   bool first = true;
   for (const auto& [name, s] : stages) {
     out << (first ? "" : ", ") << '"' << name << "\": ";
@@ -80,7 +81,7 @@ void json_section(std::ostream& out, const std::vector<LatencySample>& samples, 
   char b[160];
   std::snprintf(b, sizeof b, "}, \"share\": {\"driver\": %.4f, \"tracker\": %.4f, \"monitor\": %.4f}", st.driver_share,
                 st.tracker_share, st.monitor_share);
-  out << b << ", \"incomplete\": " << st.incomplete << ", \"logger_late\": " << st.logger_late
+  out << b << ", \"incomplete\": " << st.incomplete << ", \"stalled\": " << st.stalled << ", \"logger_late\": " << st.logger_late
       << ", \"p99_meets_target\": "
       << (samples.empty() ? "null" : (st.total.p99_us <= target_us ? "true" : "false")) << '}';
 }
@@ -120,9 +121,14 @@ void write_table(std::ostream& out, const ReportInfo& info, const Analysis& a) {
   out << "TRACKS frames: " << c.frames << ", measured: " << c.frames_decided << "; warm-up (first " << b
       << " s after the first frame with all " << c.scanners << " scanners) not measured: " << c.warmup_decisions
       << " frames, " << c.warmup_commands << " command changes\n\n";
-  section(out, "SSM_COMMAND changes caused by a scan", "SSM_COMMAND", a.commands);
+  if (info.stall_probe) {
+    std::snprintf(b, sizeof b, "%.1f", static_cast<double>(info.stall_max_us) / 1000.0);
+    out << "machine stalls (stall_probe.py, SCHED_FIFO 1 ms sleeper): " << info.stalls << ", longest " << b
+        << " ms\n\n";
+  }
+  section(out, "SSM_COMMAND changes caused by a scan", "SSM_COMMAND", a.commands, info.stall_probe);
   out << '\n';
-  section(out, "Every frame's first decision (SSM_STATUS)", "SSM_STATUS", a.decisions);
+  section(out, "Every frame's first decision (SSM_STATUS)", "SSM_STATUS", a.decisions, info.stall_probe);
   const StageStats cs = stage_stats(a.commands), ds = stage_stats(a.decisions);
   out << "\ntarget p99 <= " << ms(info.target_p99_us) << " ms: commands "
       << (a.commands.empty() ? "no samples" : (cs.total.p99_us <= info.target_p99_us ? "met" : "NOT met"))
@@ -141,7 +147,8 @@ void write_json(std::ostream& out, const ReportInfo& info, const Analysis& a) {
       << ", \"no_status\": " << c.no_status << ", \"unmatched\": " << c.unmatched << ", \"frames\": " << c.frames
       << ", \"frames_decided\": " << c.frames_decided << ", \"scanners\": " << c.scanners
       << ", \"warmup_s\": " << info.warmup_s << ", \"warmup_decisions\": " << c.warmup_decisions
-      << ", \"warmup_commands\": " << c.warmup_commands << "},\n \"commands\": ";
+      << ", \"warmup_commands\": " << c.warmup_commands << ", \"stalls\": " << (info.stall_probe ? std::to_string(info.stalls) : "null")
+      << ", \"stall_max_us\": " << info.stall_max_us << "},\n \"commands\": ";
   json_section(out, a.commands, info.target_p99_us);
   out << ",\n \"decisions\": ";
   json_section(out, a.decisions, info.target_p99_us);
@@ -150,13 +157,13 @@ void write_json(std::ostream& out, const ReportInfo& info, const Analysis& a) {
 
 void write_csv(std::ostream& out, const Analysis& a) {
   out << "kind,trigger,op,scanner_id,frame_utime,total_us,driver_us,tracker_us,monitor_us,from_oldest_us,"
-         "tracker_cpu_us,monitor_wait_us,to_decision_us,nscans\n";
+         "tracker_cpu_us,monitor_wait_us,to_decision_us,nscans,stalled\n";
   auto lines = [&](const char* kind, const std::vector<LatencySample>& v) {
     for (const auto& x : v)
       out << kind << ',' << x.trigger << ',' << static_cast<int>(x.op) << ',' << x.scanner_id << ',' << x.frame_utime
           << ',' << x.total_us << ',' << x.driver_us << ',' << x.tracker_us << ',' << x.monitor_us << ','
           << x.from_oldest_us << ',' << x.tracker_cpu_us << ',' << x.monitor_wait_us << ','
-          << x.to_decision_us << ',' << x.nscans << '\n';
+          << x.to_decision_us << ',' << x.nscans << ',' << (x.stalled ? 1 : 0) << '\n';
   };
   lines("command", a.commands);
   lines("decision", a.decisions);

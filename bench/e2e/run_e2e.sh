@@ -13,7 +13,7 @@
 # --rt starts the pipeline and the logger under SCHED_FIFO (chrt -f 20, inherited
 # by every process), as a cell would run its safety pipeline beside other work.
 # Leaves DIR/trial.lcm, DIR/e2e.txt (the table), DIR/e2e.json, DIR/e2e_samples.csv,
-# DIR/scenario.yaml, DIR/machine.txt (load average before/after) and one log per
+# DIR/scenario.yaml, DIR/stalls.txt (machine stalls, stall_probe.py), DIR/machine.txt (load average before/after) and one log per
 # process in DIR/processes/. Exit: 0 measured; 1 a process crashed or nothing was
 # measured; 2 usage or environment. The timing target is reported, not enforced.
 set -euo pipefail
@@ -96,10 +96,12 @@ bg_cfg=(-c "$root/launch_scripts/cells/sim_background.yaml" "${common[@]}" --set
 trial_cfg=(-c "$root/launch_scripts/cells/sim_trial.yaml" "${common[@]}" --set "MODE=$mode"
            --set "TRACKER=$tracker" --set "FRAMES=$frames")
 cd "$root"  # the launch files' config paths are relative to the project root
-rm -rf "$outdir/processes" "$outdir/trial.lcm" "$outdir/background.yaml" "$outdir"/e2e.*
+rm -rf "$outdir/processes" "$outdir/trial.lcm" "$outdir/background.yaml" "$outdir"/e2e.* "$outdir/stalls.txt"
 
 stopped=0
+probe_pid=""
 stop_all() {
+  [[ -n $probe_pid ]] && { kill -TERM "$probe_pid" 2>/dev/null || true; }
   [[ $stopped == 1 ]] && return 0
   stopped=1
   "${launch[@]}" "${trial_cfg[@]}" stop >/dev/null 2>&1 || true
@@ -120,6 +122,12 @@ fi
 [[ -s $outdir/background.yaml ]] || { echo "run_e2e.sh: no background written" >&2; exit 1; }
 
 echo "-- pipeline"
+# The stall probe: a SCHED_FIFO 1 ms sleeper; its gaps are times the whole machine
+# did not run (this VM freezes for ~100 ms now and then under load).
+probe_fifo=(chrt -f 50)
+chrt -f 50 true 2>/dev/null || probe_fifo=()
+"${probe_fifo[@]}" python3 "$here/stall_probe.py" "$outdir/stalls.txt" &
+probe_pid=$!
 if ! "${rt_prefix[@]}" "${launch[@]}" "${trial_cfg[@]}" start >/dev/null; then
   echo "run_e2e.sh: the pipeline did not start; logs in $outdir/processes/trial" >&2
   exit 1
@@ -141,6 +149,8 @@ done
 echo "-- stop (robot first)"
 "${launch[@]}" "${trial_cfg[@]}" stop >/dev/null
 stopped=1
+kill -TERM "$probe_pid" 2>/dev/null || true
+wait "$probe_pid" 2>/dev/null || true
 echo "after:  $(uptime)" >>"$outdir/machine.txt"
 [[ $crashed == 0 ]] || { echo "run_e2e.sh: FAIL: a process stopped during the run (logs in $outdir/processes/trial)" >&2; exit 1; }
 [[ -s $outdir/trial.lcm ]] || { echo "run_e2e.sh: no trial.lcm recorded" >&2; exit 1; }
@@ -148,6 +158,7 @@ echo "after:  $(uptime)" >>"$outdir/machine.txt"
 echo "-- analysis"
 rc=0
 "$bin/e2e_latency" "$outdir/trial.lcm" --json "$outdir/e2e.json" --csv "$outdir/e2e_samples.csv" \
+  --stalls "$outdir/stalls.txt" \
   >"$outdir/e2e.txt" || rc=$?
 cat "$outdir/e2e.txt"
 cat "$outdir/machine.txt"

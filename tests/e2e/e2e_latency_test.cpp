@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -211,6 +212,39 @@ TEST(E2eLatency, IncompleteFramesAndLateLoggerAreCounted) {
   EXPECT_EQ(w.counts.warmup_decisions, 1);
   ASSERT_EQ(w.decisions.size(), 1u);
   EXPECT_EQ(w.decisions[0].frame_utime, T + 40'000);
+
+  // A machine stall inside the second frame's path [T+40000, T+70500] marks it only.
+  const Analysis m = analyse(e, 0, {{T + 70'000, T + 70'100}, {T + 80'000, T + 90'000}});
+  ASSERT_EQ(m.decisions.size(), 2u);
+  EXPECT_FALSE(m.decisions[0].stalled);
+  EXPECT_TRUE(m.decisions[1].stalled);
+  const StageStats ms = stage_stats(m.decisions);
+  EXPECT_EQ(ms.stalled, 1);
+  EXPECT_EQ(ms.total_no_stall.n, 1);
+  EXPECT_EQ(ms.total_no_stall.max_us, 600);
+}
+
+TEST(E2eLatency, StallFileIsReadAndBadLinesNamed) {
+  const std::string path = temp_log("e2e_stalls");
+  {
+    std::ofstream f(path);
+    f << "# stall_probe\n100 250\n300 301\n";
+  }
+  const auto v = read_stalls(path);
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0].start_us, 100);
+  EXPECT_EQ(v[0].end_us, 250);
+  {
+    std::ofstream f(path);
+    f << "100 250\n300\n";
+  }
+  try {
+    read_stalls(path);
+    ADD_FAILURE() << "no error for a line with one number";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(":2:"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
 }
 
 TEST(E2eLatency, UndecodableMessageIsCountedAndSkipped) {
