@@ -47,7 +47,7 @@ void section(std::ostream& out, const std::string& title, const std::string& out
   row(out, "  (from the frame's oldest scan)", st.from_oldest, "");
   row(out, "(scan utime -> decision time)", st.to_decision, "");
   row(out, "(total, complete frames only)", st.total_complete, "");
-  if (stall_probe) row(out, "(total, no machine stall in the path)", st.total_no_stall, "");
+  if (stall_probe) row(out, "(total, no machine stall)", st.total_no_stall, "");
   out << "  frames without every scanner (released by the wait): " << st.incomplete
       << "; TRACKS logged after the monitor had decided on it: " << st.logger_late << '\n';
 }
@@ -123,7 +123,7 @@ void write_table(std::ostream& out, const ReportInfo& info, const Analysis& a) {
       << " frames, " << c.warmup_commands << " command changes\n\n";
   if (info.stall_probe) {
     std::snprintf(b, sizeof b, "%.1f", static_cast<double>(info.stall_max_us) / 1000.0);
-    out << "machine stalls (stall_probe.py, SCHED_FIFO 1 ms sleeper): " << info.stalls << ", longest " << b
+    out << "machine stalls (stall_probe.py, a SCHED_FIFO 1 ms sleeper per CPU): " << info.stalls << ", longest " << b
         << " ms\n\n";
   }
   section(out, "SSM_COMMAND changes caused by a scan", "SSM_COMMAND", a.commands, info.stall_probe);

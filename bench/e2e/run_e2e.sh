@@ -96,12 +96,12 @@ bg_cfg=(-c "$root/launch_scripts/cells/sim_background.yaml" "${common[@]}" --set
 trial_cfg=(-c "$root/launch_scripts/cells/sim_trial.yaml" "${common[@]}" --set "MODE=$mode"
            --set "TRACKER=$tracker" --set "FRAMES=$frames")
 cd "$root"  # the launch files' config paths are relative to the project root
-rm -rf "$outdir/processes" "$outdir/trial.lcm" "$outdir/background.yaml" "$outdir"/e2e.* "$outdir/stalls.txt"
+rm -rf "$outdir/processes" "$outdir/trial.lcm" "$outdir/background.yaml" "$outdir"/e2e.* "$outdir"/stalls*.txt
 
 stopped=0
 probe_pid=""
 stop_all() {
-  [[ -n $probe_pid ]] && { kill -TERM "$probe_pid" 2>/dev/null || true; }
+  [[ -n $probe_pid ]] && { kill -TERM $probe_pid 2>/dev/null || true; }
   [[ $stopped == 1 ]] && return 0
   stopped=1
   "${launch[@]}" "${trial_cfg[@]}" stop >/dev/null 2>&1 || true
@@ -124,10 +124,14 @@ fi
 echo "-- pipeline"
 # The stall probe: a SCHED_FIFO 1 ms sleeper; its gaps are times the whole machine
 # did not run (this VM freezes for ~100 ms now and then under load).
+# One per CPU (taskset): a stall may freeze one virtual CPU only.
 probe_fifo=(chrt -f 50)
 chrt -f 50 true 2>/dev/null || probe_fifo=()
-"${probe_fifo[@]}" python3 "$here/stall_probe.py" "$outdir/stalls.txt" &
-probe_pid=$!
+ncpu=$(nproc)
+for ((cpu = 0; cpu < ncpu; cpu++)); do
+  taskset -c "$cpu" "${probe_fifo[@]}" python3 "$here/stall_probe.py" "$outdir/stalls.cpu$cpu.txt" &
+  probe_pid+=" $!"
+done
 if ! "${rt_prefix[@]}" "${launch[@]}" "${trial_cfg[@]}" start >/dev/null; then
   echo "run_e2e.sh: the pipeline did not start; logs in $outdir/processes/trial" >&2
   exit 1
@@ -149,8 +153,9 @@ done
 echo "-- stop (robot first)"
 "${launch[@]}" "${trial_cfg[@]}" stop >/dev/null
 stopped=1
-kill -TERM "$probe_pid" 2>/dev/null || true
-wait "$probe_pid" 2>/dev/null || true
+kill -TERM $probe_pid 2>/dev/null || true
+wait $probe_pid 2>/dev/null || true
+cat "$outdir"/stalls.cpu*.txt >"$outdir/stalls.txt" && rm -f "$outdir"/stalls.cpu*.txt
 echo "after:  $(uptime)" >>"$outdir/machine.txt"
 [[ $crashed == 0 ]] || { echo "run_e2e.sh: FAIL: a process stopped during the run (logs in $outdir/processes/trial)" >&2; exit 1; }
 [[ -s $outdir/trial.lcm ]] || { echo "run_e2e.sh: no trial.lcm recorded" >&2; exit 1; }

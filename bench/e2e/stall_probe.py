@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """stall_probe.py OUT [--threshold-ms T]: sleeps 1 ms at a time until SIGTERM/SIGINT
 and writes every gap longer than T ms (default 5) as "start_us end_us" (wall clock,
-us since the epoch) to OUT. Run under SCHED_FIFO (chrt -f 50) beside the pipeline:
-a gap then means the whole machine (here: the VM) did not run, not that this
-process was preempted. e2e_latency --stalls OUT sets apart the samples whose path
+us since the epoch) to OUT. Run under SCHED_FIFO (chrt -f 50), one per CPU
+(taskset -c N), beside the pipeline: a gap then means that CPU (here: a virtual
+CPU of the VM) did not run at all, not that this process was preempted. e2e_latency --stalls OUT sets apart the samples whose path
 overlaps such a gap."""
 import signal
 import sys
