@@ -85,11 +85,19 @@ std::optional<std::size_t> status_of(const std::multimap<std::int64_t, std::size
 
 }  // namespace
 
-Analysis analyse(const LogEvents& log, std::int64_t warmup_us, const std::vector<Interval>& stalls) {
+Analysis analyse(const LogEvents& log, std::int64_t warmup_us, const std::vector<Interval>& stalls,
+                 const std::string& sender) {
   Analysis a;
   const Index index(log);
   a.counts.frames = static_cast<int>(log.tracks.size());
-  a.counts.commands = static_cast<int>(log.commands.size());
+  std::vector<const CommandEvent*> commands;
+  for (const auto& c : log.commands) {
+    if (c.sender == sender)
+      commands.push_back(&c);
+    else
+      ++a.counts.other_senders;
+  }
+  a.counts.commands = static_cast<int>(commands.size());
   for (const auto& t : log.tracks) a.counts.scanners = std::max(a.counts.scanners, static_cast<int>(t.scan_ids.size()));
   for (const auto& t : log.tracks)
     if (static_cast<int>(t.scan_ids.size()) == a.counts.scanners) {
@@ -116,9 +124,9 @@ Analysis analyse(const LogEvents& log, std::int64_t warmup_us, const std::vector
   // Command changes and what caused them.
   std::multimap<std::int64_t, std::size_t> status_by_utime;
   for (std::size_t i = 0; i < log.statuses.size(); ++i) status_by_utime.emplace(log.statuses[i].utime, i);
-  for (std::size_t i = 1; i < log.commands.size(); ++i) {
-    const CommandEvent& c = log.commands[i];
-    if (same_command(c, log.commands[i - 1])) continue;
+  for (std::size_t i = 1; i < commands.size(); ++i) {
+    const CommandEvent& c = *commands[i];
+    if (same_command(c, *commands[i - 1])) continue;
     ++a.counts.changes;
     const auto j = status_of(status_by_utime, log.statuses, c);
     if (!j || *j == 0) {  // no decision, or no earlier one to tell a new frame by

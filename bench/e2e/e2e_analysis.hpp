@@ -9,7 +9,9 @@
 //
 // Matching (ssm_monitor publishes SSM_COMMAND before SSM_STATUS in the same
 // decision, both with utime = the decision time; every decision has a status):
-//  - a command is a change when its op or speed limit differs from the previous
+//  - only the monitor's commands count (sender, default "ssm_monitor": an
+//    operator's or the launcher's STOP is not the monitor's decision); one is a
+//    change when its op or speed limit differs from the monitor's previous
 //    command in the log (the others are heartbeats);
 //  - its decision is the status with the same utime; the frames the decision
 //    used are status.utime - tracks_age_s (TRACKS) and - occlusion_age_s
@@ -55,6 +57,7 @@ struct CommandEvent {
   std::int8_t op = 0;
   double speed_limit_m_s = 0.0;
   std::string reason;
+  std::string sender;
 };
 
 struct LogEvents {
@@ -88,7 +91,8 @@ struct LatencySample {
 };
 
 struct Counts {
-  int commands = 0;            // SSM_COMMAND messages
+  int commands = 0;            // SSM_COMMAND messages from the monitor
+  int other_senders = 0;       // SSM_COMMAND messages from anyone else, ignored
   int changes = 0;             // of which op/limit changes (the first command is not a change)
   int from_scan = 0;           // changes caused by a new TRACKS/OCCLUSION frame
   int not_from_scan = 0;       // changes decided on robot input or the timer
@@ -117,7 +121,8 @@ struct Interval {
 // scanner plus this are counted (Counts::warmup_*) but not measured: the
 // drivers' clock-offset estimates settle over the first scans.
 // stalls: samples whose path overlaps one are marked `stalled` (still measured).
-Analysis analyse(const LogEvents& log, std::int64_t warmup_us = 0, const std::vector<Interval>& stalls = {});
+Analysis analyse(const LogEvents& log, std::int64_t warmup_us = 0, const std::vector<Interval>& stalls = {},
+                 const std::string& sender = "ssm_monitor");
 
 // ------------------------------------------------------------- statistics
 struct Stats {

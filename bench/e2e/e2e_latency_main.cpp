@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   LogChannels ch;
   double target_ms = 2.0;
   double warmup_s = 2.0;
+  std::string sender = "ssm_monitor";
   app.add_option("LOG", log_path, "LCM log of a pipeline run (ssm_logger)")->required()->check(CLI::ExistingFile);
   app.add_option("--json", json_path, "write the results as JSON to this file ('-' for stdout)");
   app.add_option("--csv", csv_path, "write every sample to this CSV file");
@@ -31,6 +32,8 @@ int main(int argc, char** argv) {
   app.add_option("--target-p99-ms", target_ms, "p99 target reported against (SPEC section 14)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  app.add_option("--sender", sender, "the monitor's sender name; other senders' commands are ignored")
+      ->capture_default_str();
   app.add_option("--stalls", stalls_path, "machine stalls from stall_probe.py: overlapping samples set apart")
       ->check(CLI::ExistingFile);
   app.add_option("--warmup-s", warmup_s,
@@ -46,7 +49,7 @@ int main(int argc, char** argv) {
   try {
     const LogReadResult r = read_log(log_path, ch);
     const std::vector<Interval> stalls = stalls_path.empty() ? std::vector<Interval>{} : read_stalls(stalls_path);
-    const Analysis a = analyse(r.events, std::llround(warmup_s * 1e6), stalls);
+    const Analysis a = analyse(r.events, std::llround(warmup_s * 1e6), stalls, sender);
     ReportInfo info;
     info.log_path = log_path;
     info.duration_s = static_cast<double>(r.last_us - r.first_us) / 1e6;

@@ -45,7 +45,7 @@ LogReadResult read_log(const std::string& path, const LogChannels& ch) {
       if ((ok = decode(*ev, m))) e.statuses.push_back({ev->timestamp, m.utime, m.tracks_age_s, m.occlusion_age_s});
     } else if (c == ch.command) {
       ssm::ssm_command_t m;
-      if ((ok = decode(*ev, m))) e.commands.push_back({ev->timestamp, m.utime, m.op, m.speed_limit_m_s, m.reason});
+      if ((ok = decode(*ev, m))) e.commands.push_back({ev->timestamp, m.utime, m.op, m.speed_limit_m_s, m.reason, m.sender});
     }
     if (!ok) ++r.decode_errors[c];
   }

@@ -114,7 +114,7 @@ void write_table(std::ostream& out, const ReportInfo& info, const Analysis& a) {
   out << "End-to-end latency: scan utime -> published output, stages by the log's event times\n";
   out << "log: " << info.log_path << " (" << b << " s, " << info.events << " events, " << info.decode_errors
       << " undecodable)\n";
-  out << "commands: " << c.commands << ", changes: " << c.changes << " (caused by a scan: " << c.from_scan << ", "
+  out << "monitor commands: " << c.commands << " (others' ignored: " << c.other_senders << "), changes: " << c.changes << " (caused by a scan: " << c.from_scan << ", "
       << occ << " of them via OCCLUSION; robot input or timer: " << c.not_from_scan
       << "; without a status: " << c.no_status << "; frame or scan not in the log: " << c.unmatched << ")\n";
   std::snprintf(b, sizeof b, "%.1f", info.warmup_s);
@@ -142,7 +142,7 @@ void write_json(std::ostream& out, const ReportInfo& info, const Analysis& a) {
   std::snprintf(b, sizeof b, "%.3f", info.duration_s);
   out << "{\"log\": " << json_string(info.log_path) << ", \"duration_s\": " << b << ", \"events\": " << info.events
       << ", \"decode_errors\": " << info.decode_errors << ", \"target_p99_us\": " << info.target_p99_us
-      << ",\n \"counts\": {\"commands\": " << c.commands << ", \"changes\": " << c.changes
+      << ",\n \"counts\": {\"commands\": " << c.commands << ", \"other_senders\": " << c.other_senders << ", \"changes\": " << c.changes
       << ", \"from_scan\": " << c.from_scan << ", \"not_from_scan\": " << c.not_from_scan
       << ", \"no_status\": " << c.no_status << ", \"unmatched\": " << c.unmatched << ", \"frames\": " << c.frames
       << ", \"frames_decided\": " << c.frames_decided << ", \"scanners\": " << c.scanners

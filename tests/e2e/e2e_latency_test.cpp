@@ -66,10 +66,11 @@ class LogBuilder {
     m.occlusion_age_s = occlusion_utime < 0 ? -1.0 : static_cast<double>(utime - occlusion_utime) / 1e6;
     put("SSM_STATUS", log_us, m);
   }
-  void command(std::int64_t utime, std::int8_t op, double limit, std::int64_t log_us) {
+  void command(std::int64_t utime, std::int8_t op, double limit, std::int64_t log_us,
+               const std::string& sender = "ssm_monitor") {
     ssm::ssm_command_t m{};
     m.utime = utime;
-    m.sender = "ssm_monitor";
+    m.sender = sender;
     m.op = op;
     m.speed_limit_m_s = limit;
     put("SSM_COMMAND", log_us, m);
@@ -105,6 +106,8 @@ void write_known_log(const std::string& path, bool garbage = false) {
   b.command(T + 990'000, kSlow, 0.25, T + 990'050);
   b.status(T + 990'000, T + 980'000, -1, T + 990'100);
   b.command(T + 1'000'000, kSlow, 0.25, T + 1'000'050);  // heartbeat: no change
+  // An operator's STOP: not the monitor's; the monitor's next STOP is still a change.
+  b.command(T + 1'005'000, kStop, 0.0, T + 1'005'050, "operator");
   // Frame F1 (newest scan: right at T+1020000).
   b.scan("left", T + 1'000'000, T + 1'000'300);
   b.scan("right", T + 1'020'000, T + 1'020'250);            // driver 250
@@ -125,11 +128,12 @@ TEST(E2eLatency, MatchesCommandChangesToTheFramesThatCausedThem) {
   write_known_log(path);
   const LogReadResult r = read_log(path, LogChannels{});
   std::filesystem::remove(path);
-  EXPECT_EQ(r.events_read, 16);
+  EXPECT_EQ(r.events_read, 17);
   EXPECT_TRUE(r.decode_errors.empty());
   const Analysis a = analyse(r.events);
 
   EXPECT_EQ(a.counts.commands, 6);
+  EXPECT_EQ(a.counts.other_senders, 1);
   EXPECT_EQ(a.counts.changes, 4);
   EXPECT_EQ(a.counts.from_scan, 2);
   EXPECT_EQ(a.counts.not_from_scan, 1);
@@ -252,7 +256,7 @@ TEST(E2eLatency, UndecodableMessageIsCountedAndSkipped) {
   write_known_log(path, /*garbage=*/true);
   const LogReadResult r = read_log(path, LogChannels{});
   std::filesystem::remove(path);
-  EXPECT_EQ(r.events_read, 17);
+  EXPECT_EQ(r.events_read, 18);
   ASSERT_EQ(r.decode_errors.count("SSM_STATUS"), 1u);
   EXPECT_EQ(r.decode_errors.at("SSM_STATUS"), 1);
   const Analysis a = analyse(r.events);
@@ -269,8 +273,8 @@ TEST(E2eLatency, FrameWhoseScanIsNotLoggedIsUnmatched) {
   e.tracks.push_back({T + 1'500, T + 1'000, {"left"}, {T + 1'000}, 10});  // no SCAN_left event
   e.statuses.push_back({T + 900, T + 900, -1.0, -1.0});                    // before any frame
   e.statuses.push_back({T + 1'700, T + 1'600, 600e-6, -1.0});
-  e.commands.push_back({T + 850, T + 800, kStop, 0.0, "start-up"});
-  e.commands.push_back({T + 1'650, T + 1'600, kResume, 0.0, "clear"});
+  e.commands.push_back({T + 850, T + 800, kStop, 0.0, "start-up", "ssm_monitor"});
+  e.commands.push_back({T + 1'650, T + 1'600, kResume, 0.0, "clear", "ssm_monitor"});
   const Analysis a = analyse(e);
   EXPECT_EQ(a.counts.changes, 1);
   EXPECT_EQ(a.counts.from_scan, 1);
