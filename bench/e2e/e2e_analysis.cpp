@@ -135,8 +135,8 @@ Analysis analyse(const LogEvents& log, std::int64_t warmup_us, const std::vector
     }
     const StatusEvent& s = log.statuses[*j];
     const StatusEvent& prev = log.statuses[*j - 1];
-    auto new_input = [](const StatusEvent& now, const StatusEvent& before, double StatusEvent::*age)
-        -> std::optional<std::int64_t> {
+    auto new_input = [](const StatusEvent& now, const StatusEvent& before,
+                        double StatusEvent::*age) -> std::optional<std::int64_t> {
       if (!has_age(now.*age)) return std::nullopt;
       const std::int64_t f = input_utime(now.utime, now.*age);
       if (has_age(before.*age) && input_utime(before.utime, before.*age) == f) return std::nullopt;

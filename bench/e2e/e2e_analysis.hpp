@@ -31,29 +31,29 @@ namespace ssm::bench {
 
 // ------------------------------------------------------------- log contents
 struct ScanEvent {
-  std::int64_t log_us = 0;   // event time: received by the logger
+  std::int64_t log_us = 0;  // event time: received by the logger
   std::string scanner_id;
-  std::int64_t utime = 0;    // measurement time
+  std::int64_t utime = 0;  // measurement time
 };
 
 struct TracksEvent {
   std::int64_t log_us = 0;
-  std::int64_t utime = 0;                  // frame time (newest scan)
+  std::int64_t utime = 0;  // frame time (newest scan)
   std::vector<std::string> scan_ids;
   std::vector<std::int64_t> scan_utimes;
-  std::int64_t processing_time_us = 0;     // the tracker's CPU time for the frame
+  std::int64_t processing_time_us = 0;  // the tracker's CPU time for the frame
 };
 
 struct StatusEvent {
   std::int64_t log_us = 0;
-  std::int64_t utime = 0;                  // decision time
-  double tracks_age_s = -1.0;              // -1: none received
+  std::int64_t utime = 0;      // decision time
+  double tracks_age_s = -1.0;  // -1: none received
   double occlusion_age_s = -1.0;
 };
 
 struct CommandEvent {
   std::int64_t log_us = 0;
-  std::int64_t utime = 0;                  // decision time
+  std::int64_t utime = 0;  // decision time
   std::int8_t op = 0;
   double speed_limit_m_s = 0.0;
   std::string reason;
@@ -61,16 +61,16 @@ struct CommandEvent {
 };
 
 struct LogEvents {
-  std::vector<ScanEvent> scans;            // every SCAN_* channel, in log order
-  std::vector<TracksEvent> tracks;         // in log order
-  std::vector<StatusEvent> statuses;       // in log order
-  std::vector<CommandEvent> commands;      // in log order
+  std::vector<ScanEvent> scans;        // every SCAN_* channel, in log order
+  std::vector<TracksEvent> tracks;     // in log order
+  std::vector<StatusEvent> statuses;   // in log order
+  std::vector<CommandEvent> commands;  // in log order
 };
 
 // ------------------------------------------------------------- results
 // One measured path scan -> frame -> output (command or status).
 struct LatencySample {
-  std::int64_t frame_utime = 0;      // newest scan's utime (= TRACKS utime)
+  std::int64_t frame_utime = 0;  // newest scan's utime (= TRACKS utime)
   std::int64_t oldest_scan_utime = 0;
   std::string scanner_id;            // of the newest scan
   std::int64_t total_us = 0;         // output event - newest scan utime
@@ -91,18 +91,18 @@ struct LatencySample {
 };
 
 struct Counts {
-  int commands = 0;            // SSM_COMMAND messages from the monitor
-  int other_senders = 0;       // SSM_COMMAND messages from anyone else, ignored
-  int changes = 0;             // of which op/limit changes (the first command is not a change)
-  int from_scan = 0;           // changes caused by a new TRACKS/OCCLUSION frame
-  int not_from_scan = 0;       // changes decided on robot input or the timer
-  int no_status = 0;           // changes without a matching SSM_STATUS (e.g. shutdown STOP)
-  int unmatched = 0;           // caused by a frame, but its TRACKS or SCAN not in the log
-  int frames = 0;              // TRACKS frames in the log
-  int frames_decided = 0;      // frames with a first decision in the log
-  int scanners = 0;            // most scans in any frame: a frame with fewer is incomplete
-  int warmup_commands = 0;     // scan-caused changes in the warm-up, not measured
-  int warmup_decisions = 0;    // frames in the warm-up, not measured
+  int commands = 0;                      // SSM_COMMAND messages from the monitor
+  int other_senders = 0;                 // SSM_COMMAND messages from anyone else, ignored
+  int changes = 0;                       // of which op/limit changes (the first command is not a change)
+  int from_scan = 0;                     // changes caused by a new TRACKS/OCCLUSION frame
+  int not_from_scan = 0;                 // changes decided on robot input or the timer
+  int no_status = 0;                     // changes without a matching SSM_STATUS (e.g. shutdown STOP)
+  int unmatched = 0;                     // caused by a frame, but its TRACKS or SCAN not in the log
+  int frames = 0;                        // TRACKS frames in the log
+  int frames_decided = 0;                // frames with a first decision in the log
+  int scanners = 0;                      // most scans in any frame: a frame with fewer is incomplete
+  int warmup_commands = 0;               // scan-caused changes in the warm-up, not measured
+  int warmup_decisions = 0;              // frames in the warm-up, not measured
   std::int64_t measured_from_utime = 0;  // first frame utime measured (after the warm-up)
 };
 

@@ -4,7 +4,6 @@
 // tracker and monitor stages. Exit 0 with a table; 1 when the log cannot be
 // read or holds no measurable frame; 2 on bad usage.
 #include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>

@@ -1,8 +1,7 @@
 #include "e2e_log.hpp"
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <fstream>
+#include <lcm/lcm-cpp.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -45,7 +44,8 @@ LogReadResult read_log(const std::string& path, const LogChannels& ch) {
       if ((ok = decode(*ev, m))) e.statuses.push_back({ev->timestamp, m.utime, m.tracks_age_s, m.occlusion_age_s});
     } else if (c == ch.command) {
       ssm::ssm_command_t m;
-      if ((ok = decode(*ev, m))) e.commands.push_back({ev->timestamp, m.utime, m.op, m.speed_limit_m_s, m.reason, m.sender});
+      if ((ok = decode(*ev, m)))
+        e.commands.push_back({ev->timestamp, m.utime, m.op, m.speed_limit_m_s, m.reason, m.sender});
     }
     if (!ok) ++r.decode_errors[c];
   }

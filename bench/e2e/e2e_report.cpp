@@ -29,8 +29,8 @@ std::string pad(std::string s, std::size_t w) {
 }
 
 void row(std::ostream& out, const std::string& name, const Stats& s, const std::string& share) {
-  out << "  " << pad(name, 34) << ms(s.p50_us) << ' ' << ms(s.p90_us) << ' ' << ms(s.p99_us) << ' '
-      << ms(s.max_us) << ' ' << ms(s.mean_us) << "  " << share << '\n';
+  out << "  " << pad(name, 34) << ms(s.p50_us) << ' ' << ms(s.p90_us) << ' ' << ms(s.p99_us) << ' ' << ms(s.max_us)
+      << ' ' << ms(s.mean_us) << "  " << share << '\n';
 }
 
 void section(std::ostream& out, const std::string& title, const std::string& out_name,
@@ -58,20 +58,24 @@ void json_stats(std::ostream& out, const Stats& s) {
                 "{\"n\": %d, \"p50_us\": %lld, \"p90_us\": %lld, \"p99_us\": %lld, \"max_us\": %lld, "
                 "\"min_us\": %lld, \"mean_us\": %.1f}",
                 s.n, static_cast<long long>(s.p50_us), static_cast<long long>(s.p90_us),
-                static_cast<long long>(s.p99_us), static_cast<long long>(s.max_us),
-                static_cast<long long>(s.min_us), s.mean_us);
+                static_cast<long long>(s.p99_us), static_cast<long long>(s.max_us), static_cast<long long>(s.min_us),
+                s.mean_us);
   out << b;
 }
 
 void json_section(std::ostream& out, const std::vector<LatencySample>& samples, std::int64_t target_us) {
   const StageStats st = stage_stats(samples);
   out << "{\"n\": " << samples.size() << ", \"stages\": {";
-  const std::pair<const char*, const Stats*> stages[] = {
-      {"total", &st.total},           {"driver", &st.driver},
-      {"tracker", &st.tracker},       {"monitor", &st.monitor},
-      {"tracker_cpu", &st.tracker_cpu}, {"monitor_wait", &st.monitor_wait},
-      {"from_oldest_scan", &st.from_oldest}, {"to_decision", &st.to_decision},
-      {"total_complete_frames", &st.total_complete}, {"total_no_stall", &st.total_no_stall}};
+  const std::pair<const char*, const Stats*> stages[] = {{"total", &st.total},
+                                                         {"driver", &st.driver},
+                                                         {"tracker", &st.tracker},
+                                                         {"monitor", &st.monitor},
+                                                         {"tracker_cpu", &st.tracker_cpu},
+                                                         {"monitor_wait", &st.monitor_wait},
+                                                         {"from_oldest_scan", &st.from_oldest},
+                                                         {"to_decision", &st.to_decision},
+                                                         {"total_complete_frames", &st.total_complete},
+                                                         {"total_no_stall", &st.total_no_stall}};
   bool first = true;
   for (const auto& [name, s] : stages) {
     out << (first ? "" : ", ") << '"' << name << "\": ";
@@ -81,9 +85,10 @@ void json_section(std::ostream& out, const std::vector<LatencySample>& samples, 
   char b[160];
   std::snprintf(b, sizeof b, "}, \"share\": {\"driver\": %.4f, \"tracker\": %.4f, \"monitor\": %.4f}", st.driver_share,
                 st.tracker_share, st.monitor_share);
-  out << b << ", \"incomplete\": " << st.incomplete << ", \"stalled\": " << st.stalled << ", \"logger_late\": " << st.logger_late
-      << ", \"p99_meets_target\": "
-      << (samples.empty() ? "null" : (st.total.p99_us <= target_us ? "true" : "false")) << '}';
+  out << b << ", \"incomplete\": " << st.incomplete << ", \"stalled\": " << st.stalled
+      << ", \"logger_late\": " << st.logger_late
+      << ", \"p99_meets_target\": " << (samples.empty() ? "null" : (st.total.p99_us <= target_us ? "true" : "false"))
+      << '}';
 }
 
 std::string json_string(const std::string& s) {
@@ -114,9 +119,10 @@ void write_table(std::ostream& out, const ReportInfo& info, const Analysis& a) {
   out << "End-to-end latency: scan utime -> published output, stages by the log's event times\n";
   out << "log: " << info.log_path << " (" << b << " s, " << info.events << " events, " << info.decode_errors
       << " undecodable)\n";
-  out << "monitor commands: " << c.commands << " (others' ignored: " << c.other_senders << "), changes: " << c.changes << " (caused by a scan: " << c.from_scan << ", "
-      << occ << " of them via OCCLUSION; robot input or timer: " << c.not_from_scan
-      << "; without a status: " << c.no_status << "; frame or scan not in the log: " << c.unmatched << ")\n";
+  out << "monitor commands: " << c.commands << " (others' ignored: " << c.other_senders << "), changes: " << c.changes
+      << " (caused by a scan: " << c.from_scan << ", " << occ
+      << " of them via OCCLUSION; robot input or timer: " << c.not_from_scan << "; without a status: " << c.no_status
+      << "; frame or scan not in the log: " << c.unmatched << ")\n";
   std::snprintf(b, sizeof b, "%.1f", info.warmup_s);
   out << "TRACKS frames: " << c.frames << ", measured: " << c.frames_decided << "; warm-up (first " << b
       << " s after the first frame with all " << c.scanners << " scanners) not measured: " << c.warmup_decisions
@@ -142,12 +148,14 @@ void write_json(std::ostream& out, const ReportInfo& info, const Analysis& a) {
   std::snprintf(b, sizeof b, "%.3f", info.duration_s);
   out << "{\"log\": " << json_string(info.log_path) << ", \"duration_s\": " << b << ", \"events\": " << info.events
       << ", \"decode_errors\": " << info.decode_errors << ", \"target_p99_us\": " << info.target_p99_us
-      << ",\n \"counts\": {\"commands\": " << c.commands << ", \"other_senders\": " << c.other_senders << ", \"changes\": " << c.changes
-      << ", \"from_scan\": " << c.from_scan << ", \"not_from_scan\": " << c.not_from_scan
-      << ", \"no_status\": " << c.no_status << ", \"unmatched\": " << c.unmatched << ", \"frames\": " << c.frames
+      << ",\n \"counts\": {\"commands\": " << c.commands << ", \"other_senders\": " << c.other_senders
+      << ", \"changes\": " << c.changes << ", \"from_scan\": " << c.from_scan
+      << ", \"not_from_scan\": " << c.not_from_scan << ", \"no_status\": " << c.no_status
+      << ", \"unmatched\": " << c.unmatched << ", \"frames\": " << c.frames
       << ", \"frames_decided\": " << c.frames_decided << ", \"scanners\": " << c.scanners
       << ", \"warmup_s\": " << info.warmup_s << ", \"warmup_decisions\": " << c.warmup_decisions
-      << ", \"warmup_commands\": " << c.warmup_commands << ", \"stalls\": " << (info.stall_probe ? std::to_string(info.stalls) : "null")
+      << ", \"warmup_commands\": " << c.warmup_commands
+      << ", \"stalls\": " << (info.stall_probe ? std::to_string(info.stalls) : "null")
       << ", \"stall_max_us\": " << info.stall_max_us << "},\n \"commands\": ";
   json_section(out, a.commands, info.target_p99_us);
   out << ",\n \"decisions\": ";
@@ -162,8 +170,8 @@ void write_csv(std::ostream& out, const Analysis& a) {
     for (const auto& x : v)
       out << kind << ',' << x.trigger << ',' << static_cast<int>(x.op) << ',' << x.scanner_id << ',' << x.frame_utime
           << ',' << x.total_us << ',' << x.driver_us << ',' << x.tracker_us << ',' << x.monitor_us << ','
-          << x.from_oldest_us << ',' << x.tracker_cpu_us << ',' << x.monitor_wait_us << ','
-          << x.to_decision_us << ',' << x.nscans << ',' << (x.stalled ? 1 : 0) << '\n';
+          << x.from_oldest_us << ',' << x.tracker_cpu_us << ',' << x.monitor_wait_us << ',' << x.to_decision_us << ','
+          << x.nscans << ',' << (x.stalled ? 1 : 0) << '\n';
   };
   lines("command", a.commands);
   lines("decision", a.decisions);

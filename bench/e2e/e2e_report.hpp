@@ -15,8 +15,8 @@ struct ReportInfo {
   int decode_errors = 0;
   std::int64_t target_p99_us = 2000;
   double warmup_s = 0.0;
-  bool stall_probe = false;      // a stall file was given
-  int stalls = 0;                // machine stalls in it
+  bool stall_probe = false;       // a stall file was given
+  int stalls = 0;                 // machine stalls in it
   std::int64_t stall_max_us = 0;  // SPEC section 14: p99 <= 2 ms of software latency
 };
 

@@ -1,13 +1,13 @@
 // bench/e2e analysis: a real LCM log written here with hand-chosen event times,
 // so that every latency below is known by subtraction (comments give it).
 #include <gtest/gtest.h>
-#include <lcm/lcm-cpp.hpp>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <lcm/lcm-cpp.hpp>
 #include <memory>
 #include <string>
 #include <vector>
@@ -110,13 +110,13 @@ void write_known_log(const std::string& path, bool garbage = false) {
   b.command(T + 1'005'000, kStop, 0.0, T + 1'005'050, "operator");
   // Frame F1 (newest scan: right at T+1020000).
   b.scan("left", T + 1'000'000, T + 1'000'300);
-  b.scan("right", T + 1'020'000, T + 1'020'250);            // driver 250
-  b.tracks(T + 1'000'000, T + 1'020'000, T + 1'020'650);    // tracker 400
-  b.command(T + 1'020'800, kStop, 0.0, T + 1'020'900);      // monitor 250, total 900, oldest 20900, wait 150
+  b.scan("right", T + 1'020'000, T + 1'020'250);              // driver 250
+  b.tracks(T + 1'000'000, T + 1'020'000, T + 1'020'650);      // tracker 400
+  b.command(T + 1'020'800, kStop, 0.0, T + 1'020'900);        // monitor 250, total 900, oldest 20900, wait 150
   b.status(T + 1'020'800, T + 1'020'000, -1, T + 1'020'950);  // F1's first decision: monitor 300, total 950
   if (garbage) b.raw("SSM_STATUS", T + 1'020'960, {1, 2, 3});
   // OCCLUSION of F1 arrives: SLOW 0.1.
-  b.command(T + 1'021'000, kSlow, 0.1, T + 1'021'100);      // monitor 450, total 1100
+  b.command(T + 1'021'000, kSlow, 0.1, T + 1'021'100);  // monitor 450, total 1100
   b.status(T + 1'021'000, T + 1'020'000, T + 1'020'000, T + 1'021'150);
   // Shutdown STOP: no status.
   b.command(T + 1'030'000, kStop, 0.0, T + 1'030'050);
@@ -191,8 +191,8 @@ TEST(E2eLatency, IncompleteFramesAndLateLoggerAreCounted) {
   e.scans = {{T + 100, "left", T + 0}, {T + 20'100, "right", T + 20'000}, {T + 40'200, "left", T + 40'000}};
   e.tracks.push_back({T + 20'400, T + 20'000, {"left", "right"}, {T + 0, T + 20'000}, 50});
   e.tracks.push_back({T + 70'300, T + 40'000, {"left"}, {T + 40'000}, 50});  // waited 30 ms
-  e.statuses.push_back({T + 20'600, T + 20'500, 500e-6, -1.0});   // complete: total 600
-  e.statuses.push_back({T + 70'500, T + 70'200, 30'200e-6, -1.0});  // decided 100 us before it was logged
+  e.statuses.push_back({T + 20'600, T + 20'500, 500e-6, -1.0});              // complete: total 600
+  e.statuses.push_back({T + 70'500, T + 70'200, 30'200e-6, -1.0});           // decided 100 us before it was logged
   const Analysis a = analyse(e);
   EXPECT_EQ(a.counts.scanners, 2);
   ASSERT_EQ(a.decisions.size(), 2u);
@@ -271,7 +271,7 @@ TEST(E2eLatency, MissingFileIsAnError) {
 TEST(E2eLatency, FrameWhoseScanIsNotLoggedIsUnmatched) {
   LogEvents e;
   e.tracks.push_back({T + 1'500, T + 1'000, {"left"}, {T + 1'000}, 10});  // no SCAN_left event
-  e.statuses.push_back({T + 900, T + 900, -1.0, -1.0});                    // before any frame
+  e.statuses.push_back({T + 900, T + 900, -1.0, -1.0});                   // before any frame
   e.statuses.push_back({T + 1'700, T + 1'600, 600e-6, -1.0});
   e.commands.push_back({T + 850, T + 800, kStop, 0.0, "start-up", "ssm_monitor"});
   e.commands.push_back({T + 1'650, T + 1'600, kResume, 0.0, "clear", "ssm_monitor"});
