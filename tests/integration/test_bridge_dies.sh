@@ -14,8 +14,8 @@
 #      controller stops at once: at rest after reaction + v/a (+-10%).
 set -euo pipefail
 source "$(dirname "$0")/bridge_common.sh"
-reaction=$(scenario_number reaction_s)
-decel=$(scenario_number decel_m_s2)
+reaction=$(scenario_number "$SCENARIO" reaction_s)
+decel=$(scenario_number "$SCENARIO" decel_m_s2)
 now_us() { date +%s%6N; }
 
 start_cell

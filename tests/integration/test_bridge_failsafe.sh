@@ -10,14 +10,14 @@
 #      in HEALTH; the robot stays stopped. A signed one then moves it again.
 set -euo pipefail
 source "$(dirname "$0")/bridge_common.sh"
-reaction=$(scenario_number reaction_s)
-decel=$(scenario_number decel_m_s2)
+reaction=$(scenario_number "$SCENARIO" reaction_s)
+decel=$(scenario_number "$SCENARIO" decel_m_s2)
 timeout_s=0.1   # command_timeout_s of config/robot_bridge/sim.yaml
 
 echo "== start the cell, play the monitor for 3 s, then fall silent"
 start_cell
 monitor_stream 3
-wait "$monitor_pid" || fail "the monitor stream failed"
+wait_ok monitor "the monitor stream"
 silent_us=$(last_utime "$work/monitor.out")
 sleep 1.0
 
@@ -30,7 +30,7 @@ check_end_us=$(( unsigned_end_us + 400000 ))
 
 echo "== signed RESUME: it moves again"
 monitor_stream 1
-wait "$monitor_pid" || fail "the monitor stream failed"
+wait_ok monitor "the monitor stream"
 sleep 0.3
 stop_cell
 

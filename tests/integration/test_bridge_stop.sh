@@ -10,8 +10,8 @@
 #      braking: distance and time within 10% of that.
 set -euo pipefail
 source "$(dirname "$0")/bridge_common.sh"
-reaction=$(scenario_number reaction_s)
-decel=$(scenario_number decel_m_s2)
+reaction=$(scenario_number "$SCENARIO" reaction_s)
+decel=$(scenario_number "$SCENARIO" decel_m_s2)
 
 echo "== start the cell, play the monitor"
 start_cell
@@ -23,7 +23,7 @@ echo "== STOP from an operator, unsigned"
 stop_us=$(last_utime "$work/stop.out")
 [[ -n "$stop_us" ]] || fail "robot_bridge_sendcmd printed no utime"
 sleep 1.5   # at rest; the operator's restriction (1 s) has expired, the monitor lets it move
-wait "$monitor_pid" || fail "the monitor stream failed"
+wait_ok monitor "the monitor stream"
 sleep 0.5
 stop_cell
 

@@ -9,23 +9,17 @@
 #   - stop / restart of one process; stop of the cell stops the robot first
 #     (robot_stop command, then the robot process, then the others)
 set -euo pipefail
-BIN=${SSM_BIN:?set SSM_BIN to build/bin}
-SRC=${SSM_SOURCE:?set SSM_SOURCE to the source root}
-export LCM_DEFAULT_URL='udpm://239.255.76.67:7667?ttl=0'
+source "$(dirname "$0")/lib.sh"
+export LCM_DEFAULT_URL=$LOCAL_LCM_URL
+need_bins skip health_beacon ssm_health_wait
+need_python_yaml
 launch=("$SRC/launch_scripts/ssm_launch")
-work=$(mktemp -d /tmp/ssm_launch_test.XXXXXX)
+make_work ssm_launch_test
 cfg=$work/cell.yaml
-cleanup() {
-  "${launch[@]}" -c "$cfg" --set "WORK=$work" stop >/dev/null 2>&1 || true
-  if [[ "${KEEP:-0}" == 1 ]]; then echo "files kept in $work"; else rm -rf "$work"; fi
-}
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+cleanup_hook() { "${launch[@]}" -c "$cfg" --set "WORK=$work" stop >/dev/null 2>&1; }
 # snap: one status snapshot; st NAME FIELD reads it.
 snap() { "${L[@]}" status --json >"$work/status.json" || true; }
 st() { python3 -c "import json,sys; r={x['name']:x for x in json.load(open('$work/status.json'))}; print(r['$1']$2)"; }
-[[ -x $BIN/health_beacon && -x $BIN/ssm_health_wait ]] || { echo "SKIP: health_beacon or ssm_health_wait not built"; exit 0; }
-python3 -c 'import yaml' 2>/dev/null || { echo "SKIP: python3-yaml missing"; exit 0; }
 
 echo "== 1. a broken configuration names every problem"
 cat >"$work/bad.yaml" <<'EOF'

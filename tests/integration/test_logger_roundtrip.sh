@@ -19,16 +19,10 @@
 #     overwritten.
 # Must stay well under 60 s (about 15 s here).
 set -euo pipefail
-BIN=${SSM_BIN:?set SSM_BIN to build/bin}
-export LCM_DEFAULT_URL='udpm://239.255.76.67:7667?ttl=0'
-work=$(mktemp -d /tmp/ssm_logger_roundtrip.XXXXXX)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  if [[ "${KEEP:-0}" == 1 ]]; then echo "files kept in $work"; else rm -rf "$work"; fi
-}
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/lib.sh"
+export LCM_DEFAULT_URL=$LOCAL_LCM_URL
+make_work ssm_logger_roundtrip
+FAIL_TAIL=0   # the checks below print the logger's stderr themselves
 T0=$(date +%s.%N)
 
 # start_logger NAME ARGS...: records into $work/NAME.lcm; sets logger_pid.

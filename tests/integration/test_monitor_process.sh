@@ -10,17 +10,10 @@
 # liveness, STOP at start-up, RESUME, STOP in time, RESUME again; SIGTERM ->
 # a final signed STOP and exit 0; a bad config -> exit 2 naming the key.
 set -euo pipefail
-BIN=${SSM_BIN:?set SSM_BIN to build/bin}
-SRC=${SSM_SOURCE:?set SSM_SOURCE to the source root}
-export LCM_DEFAULT_URL='udpm://239.255.76.67:7667?ttl=0'
-work=$(mktemp -d /tmp/ssm_monitor_process.XXXXXX)
-mon=""
-cleanup() {
-  [[ -n "$mon" ]] && kill "$mon" 2>/dev/null || true
-  if [[ "${KEEP:-0}" == 1 ]]; then echo "files kept in $work"; else rm -rf "$work"; fi
-}
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; [[ -f "$work/monitor.err" ]] && tail -20 "$work/monitor.err" >&2; exit 1; }
+source "$(dirname "$0")/lib.sh"
+export LCM_DEFAULT_URL=$LOCAL_LCM_URL
+make_work ssm_monitor_process
+FAIL_TAIL=20
 
 echo "== 1. a bad config is refused with the key path"
 sed 's/a_m_s2: 5.0/a_m_s2: -5.0/' "$SRC/config/ssm_monitor/nist.yaml" > "$work/bad.yaml"
@@ -32,10 +25,9 @@ set -e
 grep -q "ssm_monitor.a_m_s2" "$work/bad.err" || { cat "$work/bad.err" >&2; fail "bad config: no key path"; }
 
 echo "== 2. monitor + scripted inputs"
-"$BIN/ssm_monitor" --config "$SRC/config/ssm_monitor/nist.yaml" --mode static 2>"$work/monitor.err" &
-mon=$!
+start_bg monitor "$BIN/ssm_monitor" --config "$SRC/config/ssm_monitor/nist.yaml" --mode static
 sleep 0.3
-kill -0 "$mon" || fail "ssm_monitor died at start"
+kill -0 "$monitor_pid" || fail "ssm_monitor died at start"
 # The 20 Hz heartbeat is checked exactly in tests/ssm_monitor (ManualClock).
 # Here, on a shared 2-core CI machine, a process can lose the CPU for >100 ms:
 # the check is liveness (no gap > 300 ms between publish times, >= 18 Hz on
@@ -45,8 +37,7 @@ kill -0 "$mon" || fail "ssm_monitor died at start"
   | tee "$work/feed.out" || fail "monitor_feed checks failed"
 
 echo "== 3. SIGTERM: a last STOP, exit 0"
-kill -TERM "$mon"
-wait "$mon" || fail "ssm_monitor exited with $?"
-mon=""
+kill -TERM "$monitor_pid"
+wait_ok monitor ssm_monitor
 grep -q "shutting down (sent STOP" "$work/monitor.err" || fail "no shutdown STOP"
 echo "PASS"

@@ -10,29 +10,21 @@
 # every channel. Needs root (ip netns). Skips cleanly when a binary is missing;
 # MULTIHOST_NETWORK_ONLY=1 runs only the network part.
 set -euo pipefail
-BIN=${SSM_BIN:?set SSM_BIN to build/bin}
-SRC=${SSM_SOURCE:?set SSM_SOURCE to the source root}
+source "$(dirname "$0")/lib.sh"
 [[ $(id -u) == 0 ]] || { echo "SKIP: needs root for ip netns"; exit 0; }
-for b in health_beacon ssm_health_wait; do [[ -x $BIN/$b ]] || { echo "SKIP: $b not built"; exit 0; }; done
-python3 -c 'import yaml' 2>/dev/null || { echo "SKIP: python3-yaml missing"; exit 0; }
+need_bins skip health_beacon ssm_health_wait
+need_python_yaml
 if [[ ${MULTIHOST_NETWORK_ONLY:-0} != 1 ]]; then
-  for b in ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_logtool ssm_report; do
-    [[ -x $BIN/$b ]] || { echo "SKIP: $b not built"; exit 0; }
-  done
+  need_bins skip ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_logtool ssm_report
 fi
 NS=ssmmh$$_
-work=$(mktemp -d /tmp/ssm_multihost.XXXXXX)
+make_work ssm_multihost
 URL='udpm://239.255.76.67:7667?ttl=1'
-bgpids=()
-cleanup() {
-  for p in "${bgpids[@]}"; do kill "$p" 2>/dev/null || true; done
+cleanup_hook() {
   [[ -f $work/cell.vars ]] && "$SRC/launch_scripts/ssm_launch" -c "$SRC/launch_scripts/cells/netns_three_machines.yaml" \
       $(cat "$work/cell.vars") stop >/dev/null 2>&1 || true
   for n in 1 2 3 hub; do ip netns del "${NS}$n" 2>/dev/null || true; done
-  if [[ "${KEEP:-0}" == 1 ]]; then echo "files kept in $work"; else rm -rf "$work"; fi
 }
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
 
 echo "== three machines on one switch"
 ip netns add "${NS}hub"
@@ -50,11 +42,11 @@ for n in 1 2 3; do
   ip -n "${NS}$n" route add 224.0.0.0/4 dev eth0
 done
 ip netns exec "${NS}1" env LCM_DEFAULT_URL="$URL" "$BIN/health_beacon" --name m1 --rate 10 --log-level warn &
-bgpids+=($!)
+pids+=($!)
 ip netns exec "${NS}3" env LCM_DEFAULT_URL="$URL" "$BIN/ssm_health_wait" --process health_beacon --instance m1 \
   --timeout-s 5 || fail "HEALTH from m1 not heard on m3 (multicast with ttl=1 across the bridge)"
 echo "HEALTH crosses from m1 to m3"
-kill "${bgpids[0]}"; bgpids=()
+stop_all_bg
 
 echo "== ssm_launch with the netns transport"
 cat >"$work/beacons.yaml" <<EOF2
@@ -77,24 +69,21 @@ sleep 1.5
 [[ ${MULTIHOST_NETWORK_ONLY:-0} == 1 ]] && { echo PASS; exit 0; }
 
 echo "== background (m1: sim --empty + drivers, m2: tracker --record-background)"
-sed -e 's/^duration_s: .*/duration_s: 15/' -e "s|model: ../robots/rail7.yaml|model: $SRC/config/robots/rail7.yaml|" \
-  "$SRC/config/scenarios/test_standing.yaml" >"$work/scenario.yaml"
+shorten_scenario "$SRC/config/scenarios/test_standing.yaml" "$work/scenario.yaml" 15
 cd "$SRC"
 # exec: the background job's pid is the process itself, so that kill stops it.
 inns() { local n=$1; shift; exec ip netns exec "${NS}$n" env LCM_DEFAULT_URL="$URL" "$@"; }
 inns 1 "$BIN/ssm_sim" --scenario "$work/scenario.yaml" --empty --bind 0.0.0.0 >"$work/bg_sim.log" 2>&1 &
-bgpids+=($!)
+pids+=($!)
 sleep 1
 inns 1 "$BIN/scanner_driver" --id left --host 10.77.0.1 --port 2111 >"$work/bg_left.log" 2>&1 &
-bgpids+=($!)
+pids+=($!)
 inns 1 "$BIN/scanner_driver" --id right --host 10.77.0.1 --port 2112 >"$work/bg_right.log" 2>&1 &
-bgpids+=($!)
+pids+=($!)
 timeout 40 ip netns exec "${NS}2" env LCM_DEFAULT_URL="$URL" "$BIN/tracker" --config config/tracker/nist.yaml \
   --cell "$work/scenario.yaml" --record-background "$work/background.yaml" --frames 50 >"$work/bg_tracker.log" 2>&1 \
   || { cat "$work/bg_tracker.log" >&2; fail "background not recorded across machines"; }
-for p in "${bgpids[@]}"; do kill "$p" 2>/dev/null || true; done
-for p in "${bgpids[@]}"; do wait "$p" 2>/dev/null || true; done
-bgpids=()
+stop_all_bg
 
 echo "== trial across the three machines"
 echo "--set SCENARIO=$work/scenario.yaml --set OUTDIR=$work --set BIN=$BIN --set MODE=dynamic --set NS=$NS" >"$work/cell.vars"

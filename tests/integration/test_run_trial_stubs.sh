@@ -7,22 +7,13 @@
 # duration_s, stop, report, exit code; then a stub tracker that crashes mid-trial
 # must make the runner exit 1 and name it. A missing binary must exit 2.
 set -euo pipefail
-BIN=${SSM_BIN:?set SSM_BIN to build/bin}
-SRC=${SSM_SOURCE:?set SSM_SOURCE to the source root}
-for b in ssm_sim ssm_logger ssm_report ssm_health_wait health_beacon ssm_logtool; do
-  [[ -x $BIN/$b ]] || { echo "SKIP: $b not built"; exit 0; }
-done
-python3 -c 'import yaml' 2>/dev/null || { echo "SKIP: python3-yaml missing"; exit 0; }
-work=$(mktemp -d /tmp/ssm_run_trial_test.XXXXXX)
-cleanup() { if [[ "${KEEP:-0}" == 1 ]]; then echo "files kept in $work"; else rm -rf "$work"; fi; }
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/lib.sh"
+need_bins skip ssm_sim ssm_logger ssm_report ssm_health_wait health_beacon ssm_logtool
+need_python_yaml
+make_work ssm_run_trial_test
 
 # A short scenario: the reference cell, the standing mannequin, 14 s.
-sed -e 's/^duration_s: .*/duration_s: 14/' -e 's/^name: .*/name: stub_trial/' \
-  -e "s|model: ../robots/rail7.yaml|model: $SRC/config/robots/rail7.yaml|" \
-  "$SRC/config/scenarios/test_standing.yaml" >"$work/scenario.yaml"
-grep -q "^duration_s: 14" "$work/scenario.yaml" || fail "could not shorten the scenario"
+shorten_scenario "$SRC/config/scenarios/test_standing.yaml" "$work/scenario.yaml" 14 stub_trial
 
 stubs=$work/bin
 mkdir -p "$stubs"
@@ -88,8 +79,8 @@ sys.exit(0 if s["failures"] == 0 and "robot_travel_m" in s else 1)
 EOF
 
 echo "== 3. the tracker crashes mid-trial: exit 1, named"
+shorten_scenario "$work/scenario.yaml" "$work/short.yaml" 8
 set +e
-sed -e 's/^duration_s: .*/duration_s: 8/' "$work/scenario.yaml" >"$work/short.yaml"
 out=$(STUB_TRACKER_CRASH_S=1.5 "$SRC/launch_scripts/run_trial.sh" "$work/short.yaml" "$work/crash" --bin "$stubs" --frames 10 2>&1)
 rc=$?
 set -e

@@ -10,38 +10,23 @@
 #     driver reports the loss in HEALTH (connected 0, level ERROR, the gap),
 #     reconnects with backoff, and streams at 25 Hz again.
 set -euo pipefail
-BIN=${SSM_BIN:?set SSM_BIN to build/bin}
-SRC=${SSM_SOURCE:?set SSM_SOURCE to the source root}
-export LCM_DEFAULT_URL='udpm://239.255.76.67:7667?ttl=0'
-work=$(mktemp -d /tmp/ssm_scanner_faults.XXXXXX)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-  if [[ "${KEEP:-0}" == 1 ]]; then echo "files kept in $work"; else rm -rf "$work"; fi
-}
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; for f in "$work"/*.err; do echo "--- $f"; tail -20 "$f"; done >&2; exit 1; }
-wait_for() {  # wait_for FILE PATTERN: up to 5 s
-  for _ in $(seq 100); do grep -q "$2" "$1" 2>/dev/null && return 0; sleep 0.05; done
-  fail "'$2' not in $1"
-}
+source "$(dirname "$0")/lib.sh"
+export LCM_DEFAULT_URL=$LOCAL_LCM_URL
+make_work ssm_scanner_faults
+FAIL_TAIL=20
 cd "$SRC"
 
 echo "== 1. hostile scanner: garbage, split and malformed telegrams"
-"$BIN/ssm_logger" -o "$work/fake.lcm" --channels 'SCAN_fake|HEALTH' 2>"$work/logger1.err" &
-logger_pid=$!; pids+=("$logger_pid")
+start_bg logger1 "$BIN/ssm_logger" -o "$work/fake.lcm" --channels 'SCAN_fake|HEALTH'
 wait_for "$work/logger1.err" "recording to"
-python3 "$SRC/tests/integration/fake_cola_server.py" 2190 "$work/summary.json" >"$work/fake.out" 2>"$work/fake.err" &
-fake_pid=$!; pids+=("$fake_pid")
+start_bg --out fake python3 "$SRC/tests/integration/fake_cola_server.py" 2190 "$work/summary.json"
 wait_for "$work/fake.out" listening
-"$BIN/scanner_driver" --id fake --host 127.0.0.1 --port 2190 2>"$work/driver1.err" &
-driver_pid=$!; pids+=("$driver_pid")
-wait "$fake_pid" || fail "fake server failed"
+start_bg driver1 "$BIN/scanner_driver" --id fake --host 127.0.0.1 --port 2190
+wait_ok fake "the fake server"
 sleep 0.6  # at least two HEALTH periods after the last byte
-kill -INT "$driver_pid"; wait "$driver_pid" || fail "scanner_driver exited with $?"
+stop_bg driver1   # scanner_driver
 sleep 0.2
-kill -INT "$logger_pid"; wait "$logger_pid" || fail "ssm_logger exited with $?"
+stop_bg logger1
 "$BIN/ssm_logtool" dump "$work/fake.lcm" | python3 -c '
 import json, sys
 summary = json.load(open(sys.argv[1]))
@@ -71,24 +56,20 @@ assert max(h.get("device_errors", 0) for h in health) == 1
 grep -q "malformed telegram" "$work/driver1.err" || fail "driver did not log the malformed telegrams"
 
 echo "== 2. scanner server killed mid-stream, back 2 s later"
-"$BIN/ssm_logger" -o "$work/kill.lcm" --channels 'SCAN_left|HEALTH' 2>"$work/logger2.err" &
-logger_pid=$!; pids+=("$logger_pid")
+start_bg logger2 "$BIN/ssm_logger" -o "$work/kill.lcm" --channels 'SCAN_left|HEALTH'
 wait_for "$work/logger2.err" "recording to"
-"$BIN/ssm_sim" --scenario config/scenarios/test_standing.yaml 2>"$work/sim1.err" &
-sim_pid=$!; pids+=("$sim_pid")
+start_bg sim1 "$BIN/ssm_sim" --scenario config/scenarios/test_standing.yaml
 wait_for "$work/sim1.err" "serving CoLa-A on .*:2111"
-"$BIN/scanner_driver" --id left --host 127.0.0.1 --port 2111 2>"$work/driver2.err" &
-driver_pid=$!; pids+=("$driver_pid")
+start_bg driver2 "$BIN/scanner_driver" --id left --host 127.0.0.1 --port 2111
 sleep 3
-kill -KILL "$sim_pid"; wait "$sim_pid" 2>/dev/null || true
+kill -KILL "$sim1_pid"; wait "$sim1_pid" 2>/dev/null || true
 sleep 2
-"$BIN/ssm_sim" --scenario config/scenarios/test_standing.yaml 2>"$work/sim2.err" &
-sim_pid=$!; pids+=("$sim_pid")
+start_bg sim2 "$BIN/ssm_sim" --scenario config/scenarios/test_standing.yaml
 sleep 4.5
-kill -INT "$driver_pid"; wait "$driver_pid" || fail "scanner_driver exited with $?"
+stop_bg driver2   # scanner_driver
 sleep 0.2
-kill -INT "$logger_pid"; wait "$logger_pid" || fail "ssm_logger exited with $?"
-kill -INT "$sim_pid" 2>/dev/null || true
+stop_bg logger2
+kill -INT "$sim2_pid" 2>/dev/null || true
 "$BIN/ssm_logtool" dump "$work/kill.lcm" | python3 -c '
 import json, sys
 scans, health = [], []

@@ -6,58 +6,37 @@
 #      while ssm_replay plays 2..22 s at 4x and ssm_logger records
 #   -> track_compare: MOTA >= 0.9 and MOTP <= 0.10 m for both; FAULT lists once the scans stop.
 set -euo pipefail
-BIN=${SSM_BIN:?set SSM_BIN to build/bin}
-SRC=${SSM_SOURCE:?set SSM_SOURCE to the source root}
-export LCM_DEFAULT_URL='udpm://239.255.76.67:7667?ttl=0'
-work=$(mktemp -d /tmp/ssm_tracker_replay.XXXXXX)
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
-  if [[ "${KEEP:-0}" == 1 ]]; then echo "files kept in $work"; else rm -rf "$work"; fi
-}
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; for f in "$work"/*.err; do echo "== $f" >&2; tail -5 "$f" >&2; done; exit 1; }
-wait_for() {  # wait_for FILE TEXT
-  for _ in $(seq 200); do grep -q "$2" "$1" 2>/dev/null && return 0; sleep 0.05; done
-  fail "no '$2' in $1"
-}
+source "$(dirname "$0")/lib.sh"
+export LCM_DEFAULT_URL=$LOCAL_LCM_URL
+make_work ssm_tracker_replay
+FAIL_TAIL=5
 cfg="$SRC/config/tracker/nist.yaml"
 
 echo "== 1. render the scenario"
 "$BIN/scenario_log" "$SRC/config/scenarios/nist_dynamic_1.0.yaml" --empty-s 2 -o "$work/in.lcm"
 
 echo "== 2. record a background from the empty cell"
-"$BIN/tracker" --config "$cfg" --record-background "$work/bg.yaml" --frames 20 2>"$work/rec.err" &
-rec=$!
-pids+=("$rec")
+start_bg rec "$BIN/tracker" --config "$cfg" --record-background "$work/bg.yaml" --frames 20
 sleep 0.5
 "$BIN/ssm_replay" "$work/in.lcm" --end 1.5 --channels 'SCAN_.*' 2>"$work/replay1.err"
-wait "$rec" || fail "tracker --record-background exited with $?"
+wait_ok rec "tracker --record-background"
 grep -q "background of 20 frames" "$work/rec.err" || fail "no background written"
 
 echo "== 3. two trackers side by side on the replayed scans"
-"$BIN/ssm_logger" -o "$work/out.lcm" --channels 'TRACKS.*|GROUND_TRUTH' 2>"$work/logger.err" &
-logger=$!
-pids+=("$logger")
+start_bg logger "$BIN/ssm_logger" -o "$work/out.lcm" --channels 'TRACKS.*|GROUND_TRUTH'
 wait_for "$work/logger.err" "recording to"
-"$BIN/tracker" --config "$cfg" --background "$work/bg.yaml" 2>"$work/legs.err" &
-legs=$!
-pids+=("$legs")
-"$BIN/tracker" --config "$cfg" --background "$work/bg.yaml" --impl pcl --tracks-channel TRACKS_PCL \
-  --occlusion-channel OCCLUSION_PCL 2>"$work/pcl.err" &
-pcl=$!
-pids+=("$pcl")
+start_bg legs "$BIN/tracker" --config "$cfg" --background "$work/bg.yaml"
+start_bg pcl "$BIN/tracker" --config "$cfg" --background "$work/bg.yaml" --impl pcl --tracks-channel TRACKS_PCL \
+  --occlusion-channel OCCLUSION_PCL
 wait_for "$work/legs.err" "publishing TRACKS"
 wait_for "$work/pcl.err" "publishing TRACKS_PCL"
 "$BIN/ssm_replay" "$work/in.lcm" --start 2 --end 22 --speed 4 --channels 'SCAN_.*|GROUND_TRUTH' \
   2>"$work/replay2.err"
 sleep 0.6   # scans have stopped: the trackers report FAULT
-kill -INT "$legs" "$pcl"
-wait "$legs" || fail "tracker legs exited with $?"
-wait "$pcl" || fail "tracker pcl exited with $?"
+stop_bg legs pcl   # the two trackers
 sleep 0.2
-kill -INT "$logger"
-wait "$logger" || true
+kill -INT "$logger_pid"
+wait "$logger_pid" || true
 
 echo "== 4. compare"
 "$BIN/track_compare" "$work/out.lcm" --truth GROUND_TRUTH --tracks TRACKS,TRACKS_PCL --json "$work/cmp.json" \
