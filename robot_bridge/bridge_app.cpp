@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "robot_bridge/lcm_convert.hpp"
+#include "ssm/common/command_codec.hpp"
 #include "ssm/core/speed_cap.hpp"
 
 namespace ssm::robot_bridge {
@@ -152,7 +153,7 @@ void BridgeApp::on_command_message(const lcm::ReceiveBuffer* rbuf, const std::st
     return;
   }
   health_.count("commands_received");
-  const IncomingCommand in = from_lcm(msg);
+  const common::DecodedCommand in = common::decode_command(msg);
   if (!in.op_known) {
     health_.count("commands_unknown_op");
     if (log_allowed("op", now))

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <thread>
 
-#include "robot_bridge/lcm_convert.hpp"
 #include "ssm/common/clock.hpp"
+#include "ssm/common/command_codec.hpp"
 #include "ssm/common/process.hpp"
 
 int main(int argc, char** argv) {
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     c.utime = clock.now_us() - ssm::core::s_to_us(age_s);
     std::optional<ssm::core::AuthTag> tag;
     if (key) tag = ssm::core::sign_command(c, *key);
-    const ssm::ssm_command_t msg = ssm::robot_bridge::to_lcm(c, tag);
+    const ssm::ssm_command_t msg = ssm::common::encode_command(c, tag);
     lcm.publish(channel, &msg);
     ++sent;
     if (rate_hz <= 0 || ssm::common::shutdown_requested()) break;

@@ -55,43 +55,6 @@ core::OcclusionInput from_lcm(const ssm::occlusion_map_t& msg) {
   return o;
 }
 
-ssm::ssm_command_t to_lcm(const core::CommandFields& c, const std::optional<core::AuthTag>& tag) {
-  ssm::ssm_command_t m;
-  m.utime = c.utime;
-  m.seq = c.seq;
-  m.sender = c.sender;
-  m.op = static_cast<int8_t>(c.op);
-  m.speed_limit_m_s = c.speed_limit_m_s;
-  m.reason = c.reason;
-  m.object_id = c.object_id;
-  m.robot_circle = c.robot_circle;
-  m.auth_valid = tag ? 1 : 0;
-  std::fill(std::begin(m.auth_tag), std::end(m.auth_tag), 0);
-  if (tag) std::copy(tag->begin(), tag->end(), std::begin(m.auth_tag));
-  return m;
-}
-
-core::CommandFields command_fields(const ssm::ssm_command_t& msg, std::optional<core::AuthTag>& tag) {
-  core::CommandFields c;
-  c.utime = msg.utime;
-  c.seq = msg.seq;
-  c.sender = msg.sender;
-  c.op = msg.op == ssm::ssm_command_t::OP_RESUME ? core::CommandOp::kResume
-         : msg.op == ssm::ssm_command_t::OP_SLOW ? core::CommandOp::kSlow
-                                                 : core::CommandOp::kStop;
-  c.speed_limit_m_s = msg.speed_limit_m_s;
-  c.reason = msg.reason;
-  c.object_id = msg.object_id;
-  c.robot_circle = msg.robot_circle;
-  tag.reset();
-  if (msg.auth_valid == 1) {
-    core::AuthTag t;
-    std::copy(std::begin(msg.auth_tag), std::end(msg.auth_tag), t.begin());
-    tag = t;
-  }
-  return c;
-}
-
 ssm::ssm_status_t to_lcm(const core::Decision& d, core::SeparationMode mode, core::TimeUs utime) {
   ssm::ssm_status_t s;
   s.utime = utime;

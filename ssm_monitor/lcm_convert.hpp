@@ -1,14 +1,11 @@
 #pragma once
 // The one place where ssm_monitor converts between core and LCM types.
-#include <optional>
 #include <string>
 
-#include "ssm/core/command_auth.hpp"
 #include "ssm/core/monitor_decision.hpp"
 #include "ssm/core/monitor_inputs.hpp"
 #include "ssm/occlusion_map_t.hpp"
 #include "ssm/robot_circles_t.hpp"
-#include "ssm/ssm_command_t.hpp"
 #include "ssm/ssm_status_t.hpp"
 #include "ssm/track_list_t.hpp"
 
@@ -21,9 +18,8 @@ core::TracksInput from_lcm(const ssm::track_list_t& msg);
 core::RobotInput from_lcm(const ssm::robot_circles_t& msg);
 core::OcclusionInput from_lcm(const ssm::occlusion_map_t& msg);
 
-ssm::ssm_command_t to_lcm(const core::CommandFields& c, const std::optional<core::AuthTag>& tag);
-// The reverse, for tests and tools that verify a command (tag empty when unsigned).
-core::CommandFields command_fields(const ssm::ssm_command_t& msg, std::optional<core::AuthTag>& tag);
+// SSM_COMMAND (core::CommandFields -> ssm_command_t) is converted by the codec
+// shared with the bridge: ssm/common/command_codec.hpp.
 
 ssm::ssm_status_t to_lcm(const core::Decision& d, core::SeparationMode mode, core::TimeUs utime);
 

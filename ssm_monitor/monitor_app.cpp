@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "ssm/common/command_codec.hpp"
 #include "ssm/core/command_gate.hpp"
 #include "ssm/health_t.hpp"
 #include "ssm_monitor/lcm_convert.hpp"
@@ -176,7 +177,7 @@ void MonitorApp::publish_command(TimeUs now) {
   c.object_id = decision_.object_id;
   c.robot_circle = decision_.robot_circle;
   const core::AuthTag tag = core::sign_command(c, s_.key);
-  const ssm::ssm_command_t msg = to_lcm(c, tag);
+  const ssm::ssm_command_t msg = common::encode_command(c, tag);
   lcm_.publish(s_.channels.command, &msg);
   last_command_ = std::move(c);
   sent_ = decision_.command;

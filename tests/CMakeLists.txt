@@ -10,6 +10,11 @@ function(ssm_add_integration_test name script)
     ENVIRONMENT "SSM_BIN=${CMAKE_BINARY_DIR}/bin;SSM_SOURCE=${CMAKE_SOURCE_DIR};SSM_BUILD=${CMAKE_BINARY_DIR}")
 endfunction()
 
+# Header-only helpers shared by the process tests (#include "common/health_test_util.hpp").
+add_library(ssm_test_util INTERFACE)
+target_include_directories(ssm_test_util INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ssm_test_util INTERFACE ssm_lcmtypes PkgConfig::LCM GTest::gtest)
+
 add_subdirectory(core)
 foreach(dir common logger scanner_driver robot_bridge tracker ssm_monitor sim tools tools_calc integration)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -1,5 +1,5 @@
 file(GLOB common_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(common_tests ${common_test_sources})
-target_link_libraries(common_tests PRIVATE ssm_common ssm_warnings GTest::gtest_main)
+target_link_libraries(common_tests PRIVATE ssm_common ssm_test_util ssm_warnings GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(common_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -2,22 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include "common/health_test_util.hpp"
 #include "ssm/common/process.hpp"
 
 namespace ssm::common {
 namespace {
 
-struct Sink {
-  std::vector<ssm::health_t> got;
-  void on(const lcm::ReceiveBuffer*, const std::string&, const ssm::health_t* h) { got.push_back(*h); }
-};
-
-double metric(const ssm::health_t& h, const std::string& name) {
-  for (int i = 0; i < h.nmetrics; ++i)
-    if (h.metric_names[i] == name) return h.metric_values[i];
-  ADD_FAILURE() << "no metric " << name;
-  return NAN;
-}
+using Sink = test::HealthSink;
+using test::metric;
 
 TEST(Health, PublishesCountersRatesAndGaugesAtItsRate) {
   lcm::LCM lcm("memq://");

@@ -2,18 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "monitor_test_util.hpp"
+
 namespace ssm::core {
 
 namespace {
+// The worked example's T_R, A, C_H, C_R, K_H and k_sigma in the given mode.
 MonitorConfig cfg(SeparationMode mode) {
-  MonitorConfig c;
+  MonitorConfig c = testing::worked_example_config();
   c.mode = mode;
-  c.t_r_s = 0.41;
-  c.a_m_s2 = 5.0;
-  c.c_h_m = 0.5;
-  c.c_r_m = 0.4;
-  c.k_h_static_m_s = 2.0;
-  c.k_sigma = 2.0;
   return c;
 }
 HumanSample human(Point2 p, Velocity2 v) {

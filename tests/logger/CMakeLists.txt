@@ -2,7 +2,7 @@
 find_package(jsoncpp REQUIRED)
 file(GLOB logger_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(logger_tests ${logger_test_sources})
-target_link_libraries(logger_tests PRIVATE ssm_logger_apps ssm_lcmtypes ssm_warnings GTest::gtest_main
+target_link_libraries(logger_tests PRIVATE ssm_logger_apps ssm_lcmtypes ssm_test_util ssm_warnings GTest::gtest_main
   JsonCpp::JsonCpp)
 include(GoogleTest)
 gtest_discover_tests(logger_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/health_test_util.hpp"
 #include "ssm/logger/log_reader.hpp"
 #include "test_messages.hpp"
 #include "test_util.hpp"
@@ -9,24 +10,32 @@
 namespace ssm::logger {
 namespace {
 
-struct HealthSink {
-  std::vector<ssm::health_t> got;
-  void on(const lcm::ReceiveBuffer*, const std::string&, const ssm::health_t* h) { got.push_back(*h); }
-};
+using ssm::test::HealthSink;
+using ssm::test::metric;
 
-double metric(const ssm::health_t& h, const std::string& name) {
-  for (int i = 0; i < h.nmetrics; ++i)
-    if (h.metric_names[i] == name) return h.metric_values[i];
-  ADD_FAILURE() << "no metric " << name;
-  return -1;
-}
+// A temporary directory, memq:// LCM, a manual clock and every HEALTH message.
+class RecorderTest : public ::testing::Test {
+ protected:
+  void SetUp() override { lcm.subscribe("HEALTH", &HealthSink::on, &health); }
+  void pump() {
+    while (lcm.handleTimeout(0) > 0) {}
+  }
+  // Scans seq 0..n-1 on SCAN_A, each handled before the next.
+  void publish_scans(int n) {
+    for (int i = 0; i < n; ++i) {
+      const auto scan = ssm::testing::make_scan(i, i, "A");
+      lcm.publish("SCAN_A", &scan);
+      pump();
+    }
+  }
 
-TEST(Recorder, RecordsSelectedChannelsInOrderWithPayloadsIntact) {
   testing::TempDir dir;
-  lcm::LCM lcm("memq://");
+  lcm::LCM lcm{"memq://"};
   common::ManualClock clock;
   HealthSink health;
-  lcm.subscribe("HEALTH", &HealthSink::on, &health);
+};
+
+TEST_F(RecorderTest, RecordsSelectedChannelsInOrderWithPayloadsIntact) {
   RecorderOptions opts;
   opts.output = dir / "rec.lcm";
   opts.channels = "SCAN_.*|TRACKS";
@@ -42,10 +51,10 @@ TEST(Recorder, RecordsSelectedChannelsInOrderWithPayloadsIntact) {
     lcm.publish("TRACKS", &tracks);
     sent.push_back(testing::encode(tracks));
     lcm.publish("OTHER", &tracks);  // not included
-    while (lcm.handleTimeout(0) > 0) {}
+    pump();
   }
   rec.poll();  // first HEALTH
-  while (lcm.handleTimeout(0) > 0) {}
+  pump();
   rec.stop();
   const RecorderStats s = rec.stats();
   EXPECT_EQ(s.received, 100u);
@@ -68,32 +77,22 @@ TEST(Recorder, RecordsSelectedChannelsInOrderWithPayloadsIntact) {
   }
 }
 
-TEST(Recorder, RefusesAnExistingFile) {
-  testing::TempDir dir;
+TEST_F(RecorderTest, RefusesAnExistingFile) {
   testing::write_bytes(dir / "old.lcm", {'o', 'l', 'd'});
-  lcm::LCM lcm("memq://");
-  common::ManualClock clock;
   RecorderOptions opts;
   opts.output = dir / "old.lcm";
   EXPECT_THROW(Recorder(lcm, clock, opts), WriteError);
   EXPECT_EQ(testing::read_bytes(dir / "old.lcm").size(), 3u);
 }
 
-TEST(Recorder, SplitsIntoParts) {
-  testing::TempDir dir;
-  lcm::LCM lcm("memq://");
-  common::ManualClock clock;
+TEST_F(RecorderTest, SplitsIntoParts) {
   RecorderOptions opts;
   opts.output = dir / "split.lcm";
   opts.split_bytes = 30'000;  // about 3 scans (8.7 kB each) per part
   opts.exclude = "HEALTH";
   {
     Recorder rec(lcm, clock, opts);
-    for (int i = 0; i < 10; ++i) {
-      const auto scan = ssm::testing::make_scan(i, i, "A");
-      lcm.publish("SCAN_A", &scan);
-      while (lcm.handleTimeout(0) > 0) {}
-    }
+    publish_scans(10);
     rec.stop();
     EXPECT_EQ(rec.stats().parts, 4);
   }
@@ -103,26 +102,17 @@ TEST(Recorder, SplitsIntoParts) {
   EXPECT_EQ(LogReader(dir / "split.lcm.0001").size(), 3u);
 }
 
-TEST(Recorder, AFailedSplitKeepsRecordingAndIsReported) {
-  testing::TempDir dir;
+TEST_F(RecorderTest, AFailedSplitKeepsRecordingAndIsReported) {
   testing::write_bytes(dir / "split.lcm.0002", {'x'});  // blocks the second part
-  lcm::LCM lcm("memq://");
-  common::ManualClock clock;
-  HealthSink health;
-  lcm.subscribe("HEALTH", &HealthSink::on, &health);
   RecorderOptions opts;
   opts.output = dir / "split.lcm";
   opts.split_bytes = 30'000;
   opts.exclude = "HEALTH";
   Recorder rec(lcm, clock, opts);
-  for (int i = 0; i < 10; ++i) {
-    const auto scan = ssm::testing::make_scan(i, i, "A");
-    lcm.publish("SCAN_A", &scan);
-    while (lcm.handleTimeout(0) > 0) {}
-  }
+  publish_scans(10);
   rec.stop();
   rec.poll();
-  while (lcm.handleTimeout(0) > 0) {}
+  pump();
   EXPECT_TRUE(rec.stats().rotation_failed);
   EXPECT_EQ(rec.stats().written, 10u);
   EXPECT_EQ(LogReader(dir / "split.lcm.0001").size(), 10u);
@@ -132,12 +122,7 @@ TEST(Recorder, AFailedSplitKeepsRecordingAndIsReported) {
   EXPECT_EQ(metric(health.got[0], "rotation_failed"), 1.0);
 }
 
-TEST(Recorder, RecordsButCountsShortAndUnknownPayloads) {
-  testing::TempDir dir;
-  lcm::LCM lcm("memq://");
-  common::ManualClock clock;
-  HealthSink health;
-  lcm.subscribe("HEALTH", &HealthSink::on, &health);
+TEST_F(RecorderTest, RecordsButCountsShortAndUnknownPayloads) {
   RecorderOptions opts;
   opts.output = dir / "foreign.lcm";
   opts.exclude = "HEALTH";
@@ -149,9 +134,9 @@ TEST(Recorder, RecordsButCountsShortAndUnknownPayloads) {
   lcm.publish("SHORT", short_payload, sizeof short_payload);
   lcm.publish("SHORT", short_payload, 0);
   lcm.publish("SCAN_A", &scan);
-  while (lcm.handleTimeout(0) > 0) {}
+  pump();
   rec.poll();
-  while (lcm.handleTimeout(0) > 0) {}
+  pump();
   rec.stop();
   const RecorderStats s = rec.stats();
   EXPECT_EQ(s.written, 4u);  // a log keeps what was on the wire

@@ -8,7 +8,10 @@
 #include <memory>
 
 #include "fake_controller.hpp"
+#include "common/auth_test_util.hpp"
+#include "common/health_test_util.hpp"
 #include "robot_bridge/lcm_convert.hpp"
+#include "ssm/common/command_codec.hpp"
 #include "ssm/core/robot_model.hpp"
 #include "ssm/health_t.hpp"
 
@@ -20,17 +23,10 @@ using test::FakeController;
 
 constexpr const char* kMonitor = "ssm_monitor";
 
-core::AuthKey test_key() {
-  core::AuthKey k{};
-  for (std::size_t i = 0; i < k.size(); ++i) k[i] = static_cast<std::uint8_t>(3 * i + 1);
-  return k;
-}
+using ssm::test::test_key;
 
-double metric(const ssm::health_t& h, const std::string& name) {
-  for (int i = 0; i < h.nmetrics; ++i)
-    if (h.metric_names[i] == name) return h.metric_values[i];
-  return -1.0;  // absent
-}
+using ssm::test::find_metric;
+using ssm::test::metric;
 
 class BridgeTest : public ::testing::Test {
  protected:
@@ -124,7 +120,7 @@ class BridgeTest : public ::testing::Test {
     c.reason = "test";
     std::optional<core::AuthTag> tag;
     if (sign && key) tag = core::sign_command(c, *key);
-    const ssm::ssm_command_t msg = to_lcm(c, tag);
+    const ssm::ssm_command_t msg = common::encode_command(c, tag);
     lcm.publish("SSM_COMMAND", &msg);
     pump();
   }
@@ -236,7 +232,7 @@ TEST_F(BridgeTest, UnsignedStaleReplayedAndForgedResumesAreRejectedAndReported) 
   // And they are in the published HEALTH.
   clock.advance_us(200'000);
   command(core::CommandOp::kStop, true, kMonitor, 0.0, 0, 502);
-  ASSERT_TRUE(pump_until([&] { return !health.empty() && metric(health.back(), "rejected_replayed") == 1.0; }));
+  ASSERT_TRUE(pump_until([&] { return !health.empty() && find_metric(health.back(), "rejected_replayed") == 1.0; }));
   EXPECT_EQ(metric(health.back(), "rejected_unsigned"), 1.0);
   EXPECT_EQ(health.back().instance, "rail7");
 }

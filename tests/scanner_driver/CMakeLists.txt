@@ -1,6 +1,6 @@
 # scanner_driver process-level tests: the app against an in-test TCP scanner,
 # LCM over memq:// (in-process), a ManualClock.
 add_executable(scanner_driver_tests driver_app_test.cpp)
-target_link_libraries(scanner_driver_tests PRIVATE ssm_scanner_driver_lib ssm_warnings GTest::gtest_main)
+target_link_libraries(scanner_driver_tests PRIVATE ssm_scanner_driver_lib ssm_test_util ssm_warnings GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(scanner_driver_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/health_test_util.hpp"
 #include "ssm/common/clock.hpp"
 #include "ssm/core/cola_a.hpp"
 #include "ssm/laser_scan_t.hpp"
@@ -18,6 +19,7 @@ namespace ssm::scanner_driver {
 namespace {
 
 namespace cola = core::cola;
+using ssm::test::metric;
 
 // A one-client scanner on an ephemeral loopback port, driven from the test thread.
 class TestScanner {
@@ -95,11 +97,6 @@ class DriverAppTest : public ::testing::Test {
       while (lcm_.handleTimeout(0) > 0) {
       }
     }
-  }
-  static double metric(const ssm::health_t& h, const std::string& name) {
-    for (int i = 0; i < h.nmetrics; ++i)
-      if (h.metric_names[i] == name) return h.metric_values[i];
-    return -1.0;
   }
 
   lcm::LCM lcm_;

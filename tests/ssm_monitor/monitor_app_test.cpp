@@ -14,8 +14,11 @@
 #include "ssm/common/clock.hpp"
 #include "ssm/core/command_gate.hpp"
 #include "ssm/health_t.hpp"
+#include "common/auth_test_util.hpp"
+#include "ssm/common/command_codec.hpp"
 #include "ssm_monitor/lcm_convert.hpp"
 #include "ssm_monitor/monitor_app.hpp"
+#include "monitor_messages.hpp"
 #include "../core/monitor_test_util.hpp"
 
 namespace ssm::monitor {
@@ -24,11 +27,7 @@ namespace {
 using core::CommandOp;
 using core::TimeUs;
 
-core::AuthKey test_key() {
-  core::AuthKey k{};
-  for (std::size_t i = 0; i < k.size(); ++i) k[i] = static_cast<std::uint8_t>(i * 7 + 1);
-  return k;
-}
+using ssm::test::test_key;
 
 // The core tests' worked-example configuration, so both test the same numbers.
 MonitorSettings test_settings() {
@@ -70,16 +69,7 @@ class MonitorAppTest : public ::testing::Test {
     while (lcm.handleTimeout(0) > 0) {}
   }
   void publish_robot(TimeUs utime, double speed_m_s = 0.5) {
-    ssm::robot_circles_t m{};
-    m.utime = utime;
-    m.commanded_speed_m_s = speed_m_s;
-    m.speed_override = 1.0;
-    m.motion_state = 0;
-    ssm::robot_circle_t c{};
-    c.name = "tool";
-    c.radius_m = 0.1;
-    m.circles.push_back(c);
-    m.ncircles = 1;
+    const ssm::robot_circles_t m = test::still_tool(utime, speed_m_s);
     lcm.publish("ROBOT_CIRCLES", &m);
   }
   // One track at (x, 0) (none when x < 0), radius 0.2, no covariance.
@@ -90,15 +80,7 @@ class MonitorAppTest : public ::testing::Test {
     m.tracker_name = "test";
     m.status = status;
     m.status_text = status == ssm::track_list_t::STATUS_FAULT ? "scanner left silent" : "";
-    if (x_m >= 0) {
-      ssm::track_t t{};
-      t.id = 7;
-      t.state = ssm::track_t::STATE_CONFIRMED;
-      t.x_m = x_m;
-      t.radius_m = 0.2;
-      t.leg_count = 2;
-      m.tracks.push_back(t);
-    }
+    if (x_m >= 0) m.tracks.push_back(test::confirmed_person(7, x_m, 0.2));
     m.ntracks = static_cast<int32_t>(m.tracks.size());
     m.nscans = 0;
     lcm.publish(channel, &m);
@@ -124,9 +106,8 @@ class MonitorAppTest : public ::testing::Test {
 };
 
 bool verifies(const ssm::ssm_command_t& m, const core::AuthKey& key) {
-  std::optional<core::AuthTag> tag;
-  const core::CommandFields f = command_fields(m, tag);
-  return tag && core::tag_matches(f, *tag, key);
+  const common::DecodedCommand d = common::decode_command(m);
+  return d.tag && core::tag_matches(d.fields, *d.tag, key);
 }
 
 TEST_F(MonitorAppTest, StopsAtStartUpUntilEveryInputIsHealthy) {
@@ -386,9 +367,8 @@ TEST_F(MonitorAppTest, TheBridgesGateAcceptsTheMonitorsCommands) {
   std::size_t fed = 0;
   const auto feed = [&] {
     for (; fed < rx.commands.size(); ++fed) {
-      std::optional<core::AuthTag> tag;
-      const core::CommandFields f = command_fields(rx.commands[fed], tag);
-      const core::GateResult r = gate.on_command(f, tag, now());
+      const common::DecodedCommand d = common::decode_command(rx.commands[fed]);
+      const core::GateResult r = gate.on_command(d.fields, d.tag, now());
       EXPECT_EQ(r.verdict, core::GateVerdict::kAccepted) << fed << ": " << r.reason;
     }
   };

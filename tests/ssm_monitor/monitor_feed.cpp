@@ -26,6 +26,7 @@
 #include "ssm/robot_circles_t.hpp"
 #include "ssm/ssm_command_t.hpp"
 #include "ssm/track_list_t.hpp"
+#include "monitor_messages.hpp"
 
 namespace {
 
@@ -135,15 +136,7 @@ int main(int argc, char** argv) {
     const double t = (now - ck.start_us) * 1e-6;
     if (t >= seconds) break;
     if (now >= next_robot) {
-      ssm::robot_circles_t r{};
-      r.utime = now;
-      r.commanded_speed_m_s = 0.5;
-      r.speed_override = 1.0;
-      ssm::robot_circle_t c{};
-      c.name = "tool";
-      c.radius_m = 0.1;
-      r.circles.push_back(c);
-      r.ncircles = 1;
+      const ssm::robot_circles_t r = ssm::test::still_tool(now, 0.5);
       lcm.publish("ROBOT_CIRCLES", &r);
       next_robot += 10'000;
     }
@@ -153,13 +146,8 @@ int main(int argc, char** argv) {
       m.tracker_name = "monitor_feed";
       m.seq = seq++;
       m.status = ssm::track_list_t::STATUS_OK;
-      ssm::track_t p{};
-      p.id = 1;
-      p.state = ssm::track_t::STATE_CONFIRMED;
-      p.x_m = person_x(t);
+      ssm::track_t p = ssm::test::confirmed_person(1, person_x(t), 0.25);
       p.vx_m_s = (t >= 2.5 && t < 6.5) ? -1.0 : (t >= 7.5 && t < 11.5) ? 1.0 : 0.0;
-      p.radius_m = 0.25;
-      p.leg_count = 2;
       m.tracks.push_back(p);
       m.ntracks = 1;
       lcm.publish("TRACKS", &m);

@@ -10,7 +10,7 @@ foreach(pair "calibrate_test.cpp;ssm_calibrate_lib" "retrack_test.cpp;ssm_retrac
   endif()
 endforeach()
 add_executable(tracker_tests ${tracker_test_sources})
-target_link_libraries(tracker_tests PRIVATE ssm_tracker_lib ssm_warnings GTest::gtest_main)
+target_link_libraries(tracker_tests PRIVATE ssm_tracker_lib ssm_test_util ssm_warnings GTest::gtest_main)
 foreach(lib ssm_retrack_lib ssm_calibrate_lib track_compare_lib)
   if(TARGET ${lib})
     target_link_libraries(tracker_tests PRIVATE ${lib})

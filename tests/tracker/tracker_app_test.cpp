@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "background_recording.hpp"
+#include "common/health_test_util.hpp"
 #include "implementations.hpp"
 #include "ssm/core/config.hpp"
 #include "tracker_test_util.hpp"
@@ -24,11 +25,7 @@ struct Sink {
   void on(const lcm::ReceiveBuffer*, const std::string&, const T* m) { got.push_back(*m); }
 };
 
-double metric(const ssm::health_t& h, const std::string& name) {
-  for (int i = 0; i < h.nmetrics; ++i)
-    if (h.metric_names[i] == name) return h.metric_values[i];
-  return -1e9;
-}
+using ssm::test::metric;
 
 TEST(TrackerApp, SubscribesToTheCellsScannersAndPublishesTracksOcclusionHealth) {
   lcm::LCM lcm("memq://");
