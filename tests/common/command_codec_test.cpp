@@ -61,7 +61,12 @@ TEST(CommandCodec, SignedRoundTripKeepsEveryFieldAndVerifies) {
   std::vector<std::uint8_t> buf(static_cast<std::size_t>(msg.getEncodedSize()));
   ASSERT_EQ(msg.encode(buf.data(), 0, static_cast<int>(buf.size())), static_cast<int>(buf.size()));
   ssm::ssm_command_t back;
-  ASSERT_EQ(back.decode(buf.data(), 0, static_cast<int>(buf.size())), static_cast<int>(buf.size()));
+  // lcm-gen's decode reads the hash through an out-parameter GCC cannot follow once inlined.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+  const int decoded = back.decode(buf.data(), 0, static_cast<int>(buf.size()));
+#pragma GCC diagnostic pop
+  ASSERT_EQ(decoded, static_cast<int>(buf.size()));
   const DecodedCommand d2 = decode_command(back);
   ASSERT_TRUE(d2.tag.has_value());
   EXPECT_TRUE(core::tag_matches(d2.fields, *d2.tag, test_key()));
