@@ -8,6 +8,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <algorithm>
+#include <iterator>
 #include <numbers>
 
 #include "implementations.hpp"
@@ -172,6 +174,112 @@ void BM_Retrack(benchmark::State& state) {
   state.counters["speed_x"] = speed;
 }
 BENCHMARK(BM_Retrack)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// A log like a real 52 s NIST trial (34 000 events, 38 MB): every channel at
+// the rates and payload sizes the trial logger recorded (ssm_logtool info on
+// /tmp/trials/nist_dynamic_1.0_legs/trial.lcm), scans with intensities, 3
+// people after the first second, the old TRACKS / OCCLUSION to be replaced.
+// Payloads of the other channels are filler: re-tracking copies them unread.
+const std::filesystem::path& real_like_log() {
+  static const std::filesystem::path file = [] {
+    const auto cfg = config();
+    auto p = std::filesystem::temp_directory_path() / ("ssm_tracker_bench_real_" + std::to_string(getpid()) + ".lcm");
+    std::filesystem::remove(p);
+    logger::LogWriter w(p);
+    struct Channel {
+      const char* name;
+      int period_us, bytes;
+    };
+    const Channel other[] = {{"SSM_STATUS", 5690, 842},   {"ROBOT_STATE", 8000, 172}, {"ROBOT_CIRCLES", 8000, 237},
+                             {"GROUND_TRUTH", 10000, 126}, {"HEALTH", 46500, 671},    {"SSM_COMMAND", 50000, 176},
+                             {"TRACKS", 40000, 276},       {"OCCLUSION", 40000, 1748}};
+    std::vector<uint8_t> filler(2000);
+    for (std::size_t i = 0; i < filler.size(); ++i) filler[i] = static_cast<uint8_t>(i * 131 + 7);
+    std::vector<uint8_t> b;
+    const core::TimeUs end = kT0 + 52'000'000;
+    std::vector<core::TimeUs> next;
+    for (std::size_t c = 0; c < std::size(other); ++c) next.push_back(kT0 + 1000 + 997 * static_cast<int>(c));
+    int k = 0;
+    for (core::TimeUs t = kT0; t < end; t += 40'000, ++k) {
+      // Both scanners of frame k (the right one 2 ms later), then the other
+      // channels up to the next frame, in time order.
+      core::SynthScene scene = core::cell_scene(cfg.cell);
+      if (k >= 25) {
+        const auto pp = people_at(3, k);
+        scene.circles.insert(scene.circles.end(), pp.circles.begin(), pp.circles.end());
+      }
+      std::vector<std::pair<core::TimeUs, int>> order;   // (time, channel: -1-i scanner i, else other)
+      for (std::size_t i = 0; i < cfg.cell.scanners.size(); ++i)
+        order.emplace_back(t + 1000 + 2000 * static_cast<int>(i), -1 - static_cast<int>(i));
+      for (std::size_t c = 0; c < std::size(other); ++c)
+        for (; next[c] < t + 40'000; next[c] += other[c].period_us) order.emplace_back(next[c], static_cast<int>(c));
+      std::stable_sort(order.begin(), order.end());
+      for (const auto& [when, c] : order) {
+        if (c >= 0) {
+          w.write(other[static_cast<std::size_t>(c)].name, when, filler.data(),
+                  static_cast<std::size_t>(other[static_cast<std::size_t>(c)].bytes));
+          continue;
+        }
+        const auto& s = cfg.cell.scanners[static_cast<std::size_t>(-1 - c)];
+        const core::Scan sc = core::synth_scan(s, scene, t);
+        ssm::laser_scan_t m{};
+        m.utime = t;
+        m.scanner_id = s.id;
+        m.seq = k;
+        m.angle_min_rad = sc.angle_min_rad;
+        m.angle_increment_rad = sc.angle_increment_rad;
+        m.range_max_m = s.range_max_m;
+        m.nranges = static_cast<int32_t>(sc.ranges_m.size());
+        m.ranges_m = sc.ranges_m;
+        m.nintensities = m.nranges;
+        m.intensities.assign(sc.ranges_m.size(), 100.0f);
+        b.resize(static_cast<std::size_t>(m.getEncodedSize()));
+        m.encode(b.data(), 0, static_cast<int>(b.size()));
+        w.write("SCAN_" + s.id, when, b.data(), b.size());
+      }
+    }
+    return p;
+  }();
+  static const struct Remove {
+    ~Remove() { std::filesystem::remove(file); }
+  } remove_at_exit;
+  return file;
+}
+
+// Offline re-tracking of the real-like log. Args: dynamic occlusion every N
+// frames (0 = off), writer thread (1) or not (0). Counters: speed_x (log
+// seconds per wall second, best of the iterations), the time split of the
+// best run (ms), events and MB of the log.
+void BM_RetrackRealLog(benchmark::State& state, const std::string& impl) {
+  tools::RetrackOptions o;
+  o.config = config();
+  o.config.pipeline.occlusion_every_n_frames = static_cast<int>(state.range(0));
+  o.writer_thread = state.range(1) != 0;
+  o.impl = impl;
+  o.log = real_like_log();
+  o.background_frames = 20;
+  const auto out =
+      std::filesystem::temp_directory_path() / ("ssm_tracker_bench_real_out_" + std::to_string(getpid()) + ".lcm");
+  tools::RetrackStats best;
+  for (auto _ : state) {
+    std::filesystem::remove(out);
+    o.out = out;
+    const auto s = tools::run_retrack(o);
+    if (s.speed_x > best.speed_x) best = s;
+  }
+  std::filesystem::remove(out);
+  state.counters["speed_x"] = best.speed_x;
+  state.counters["index_ms"] = 1e3 * best.index_s;
+  state.counters["decode_ms"] = 1e3 * best.decode_s;
+  state.counters["track_ms"] = 1e3 * best.track_s;
+  state.counters["wait_ms"] = 1e3 * best.write_wait_s;
+  state.counters["events"] = static_cast<double>(best.events_in);
+  state.counters["MB"] = static_cast<double>(std::filesystem::file_size(o.log)) * 1e-6;
+}
+BENCHMARK_CAPTURE(BM_RetrackRealLog, legs, std::string("legs"))
+    ->ArgsProduct({{0, 10, 1}, {1}})->Args({0, 0})->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK_CAPTURE(BM_RetrackRealLog, pcl, std::string("pcl"))
+    ->ArgsProduct({{0, 10, 1}, {1}})->Unit(benchmark::kMillisecond)->Iterations(5);
 
 }  // namespace
 

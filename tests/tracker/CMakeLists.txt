@@ -2,7 +2,7 @@
 include(GoogleTest)
 file(GLOB tracker_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 # Tests of optional tools only when the tool is built (calibration needs PCL).
-foreach(pair "calibrate_test.cpp;ssm_calibrate_lib" "retrack_test.cpp;ssm_retrack_lib" "retrack_test.cpp;track_compare_lib")
+foreach(pair "calibrate_test.cpp;ssm_calibrate_lib" "retrack_test.cpp;ssm_retrack_lib" "retrack_output_test.cpp;ssm_retrack_lib" "retrack_test.cpp;track_compare_lib")
   list(GET pair 0 file)
   list(GET pair 1 lib)
   if(NOT TARGET ${lib})

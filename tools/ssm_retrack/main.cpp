@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   std::string log, out, impl = "legs", config_file = "config/tracker/nist.yaml", cell_file, background,
                         save_background, tracks = "TRACKS", occlusion = "OCCLUSION", log_level = "info";
   int frames = 25, occl_every = -1;
-  bool quiet = false;
+  bool quiet = false, single_thread = false, zero_time = false;
   app.add_option("LOG", log, "input LCM log")->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", out, "output LCM log (never overwritten)")->required();
   app.add_option("--impl", impl, "tracker implementation")->capture_default_str();
@@ -39,6 +39,11 @@ int main(int argc, char** argv) {
   app.add_option("--occlusion-every", occl_every,
                  "dynamic occlusion every N-th frame, 0 = off (default: the configuration's)")
       ->check(CLI::NonNegativeNumber);
+  app.add_flag("--single-thread", single_thread,
+               "write the output on the tracking thread (default: a second thread writes)");
+  app.add_flag("--zero-processing-time", zero_time,
+               "write processing_time_us = 0 in the new TRACKS, so that two runs give byte-identical files "
+               "(track_compare's processing-time percentiles are then 0)");
   app.add_flag("-q,--quiet", quiet, "no progress line");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -65,6 +70,8 @@ int main(int argc, char** argv) {
   opt.background_file = background;
   opt.background_frames = frames;
   opt.save_background = save_background;
+  opt.writer_thread = !single_thread;
+  opt.zero_processing_time = zero_time;
   auto progress = [&](double f, const tools::RetrackStats& s) {
     if (quiet) return;
     std::fprintf(stderr, "\rssm_retrack: %5.1f %%  %lld scans  %lld track lists", 100.0 * f,
@@ -77,13 +84,17 @@ int main(int argc, char** argv) {
                  "ssm_retrack: %s on %s: background %s\n"
                  "  %lld events in, %lld copied, %lld replaced; %lld scans (%lld undecodable)\n"
                  "  %lld track lists on %s (%lld degraded, %lld fault), %lld occlusion maps on %s\n"
-                 "  %.2f s of log in %.3f s: %.0fx real time\n",
+                 "  %.2f s of log in %.3f s: %.0fx real time\n"
+                 "  time: index %.3f s, background %.3f s, decode %.3f s, track %.3f s, waiting for the writer %.3f s\n"
+                 "  receive times stepping back (jitter, tolerated): %lld, largest %lld us\n",
                  impl.c_str(), log.c_str(), s.background_source.c_str(), static_cast<long long>(s.events_in),
                  static_cast<long long>(s.events_copied), static_cast<long long>(s.events_replaced),
                  static_cast<long long>(s.scans), static_cast<long long>(s.scan_decode_errors),
                  static_cast<long long>(s.track_lists), tracks.c_str(), static_cast<long long>(s.degraded),
                  static_cast<long long>(s.faults), static_cast<long long>(s.occlusion_maps), occlusion.c_str(),
-                 s.log_duration_s, s.wall_s, s.speed_x);
+                 s.log_duration_s, s.wall_s, s.speed_x, s.index_s, s.background_s, s.decode_s, s.track_s,
+                 s.write_wait_s, static_cast<long long>(s.time_backsteps),
+                 static_cast<long long>(s.max_backstep_us));
     return 0;
   } catch (const config::ConfigError& e) {
     spdlog::critical("{}", e.what());

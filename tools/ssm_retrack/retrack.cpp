@@ -7,12 +7,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include "event_log_sink.hpp"
 #include "implementations.hpp"
+#include "scan_decode.hpp"
 #include "lcm_convert.hpp"
 #include "ssm/core/background.hpp"
 #include "ssm/core/config.hpp"
 #include "ssm/logger/log_reader.hpp"
-#include "ssm/logger/log_writer.hpp"
 #include "tracker_engine.hpp"
 
 namespace ssm::tools {
@@ -39,7 +40,7 @@ core::Background background_from_log(const logger::LogReader& log, const tracker
     const int i = scanner_of(cfg, ev.channel);
     if (i < 0 || used[i] >= frames) continue;
     ssm::laser_scan_t m;
-    if (m.decode(ev.data, 0, static_cast<int>(ev.size)) < 0) {
+    if (decode_scan(ev.data, ev.size, m) < 0) {
       ++skipped;
       continue;
     }
@@ -74,16 +75,35 @@ core::Background background_from_log(const logger::LogReader& log, const tracker
 }  // namespace
 
 RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progress) {
-  const auto wall0 = std::chrono::steady_clock::now();
+  using Clock = std::chrono::steady_clock;
+  const auto seconds_since = [](Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  const auto wall0 = Clock::now();
   RetrackStats st;
   const logger::LogReader log(opt.log);
-  if (!log.monotonic())
-    throw std::runtime_error(opt.log.string() + ": event times go backwards; re-tracking needs a time-ordered log");
+  // Receive-time jitter is tolerated (the engine's time is the running
+  // maximum); a real jump back (logs concatenated out of order) is not.
+  {
+    const auto& idx = log.index();
+    for (std::size_t i = 1; i < idx.size(); ++i) {
+      const std::int64_t back = idx[i - 1].utime - idx[i].utime;
+      if (back <= 0) continue;
+      if (back > kMaxTimeBackstepUs)
+        throw std::runtime_error(opt.log.string() + ": event " + std::to_string(i) + " (byte offset " +
+                                 std::to_string(idx[i].offset) + ") is " + std::to_string(back) +
+                                 " us earlier than the one before; re-tracking needs a time-ordered log");
+      ++st.time_backsteps;
+      st.max_backstep_us = std::max(st.max_backstep_us, back);
+    }
+  }
+  st.index_s = seconds_since(wall0);
   tracker::TrackerConfig cfg = opt.config;
   cfg.impl = opt.impl;
   cfg.channels.tracks = opt.tracks_channel;
   cfg.channels.occlusion = opt.occlusion_channel;
 
+  const auto bg0 = Clock::now();
   core::Background bg;
   if (!opt.background_file.empty()) {
     bg = tracker::load_matching_background(opt.background_file, cfg.cell);
@@ -94,24 +114,29 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
   }
   const auto impls = tracker::tracker_implementations();
   tracker::TrackerEngine engine(cfg, bg, impls.create(cfg.impl, cfg.pipeline.cluster));
+  st.background_s = seconds_since(bg0);
 
-  logger::LogWriter out(opt.out);
-  std::vector<uint8_t> buf;
-  auto write_msg = [&](const std::string& ch, core::TimeUs t, const auto& m) {
-    buf.resize(static_cast<std::size_t>(m.getEncodedSize()));
-    m.encode(buf.data(), 0, static_cast<int>(buf.size()));
-    out.write(ch, t, buf.data(), buf.size());
-  };
+  // What to do with each channel of the log, by channel id (no string work per event).
+  enum : int { kCopy = -1, kReplace = -2 };
+  std::vector<int> action;
+  for (const auto& ch : log.channels())
+    action.push_back(ch == cfg.channels.tracks || ch == cfg.channels.occlusion ? kReplace
+                                                                                : scanner_of(cfg, ch));
+
+  EventLogSink::Options so;
+  so.writer_thread = opt.writer_thread;
+  EventLogSink out(opt.out, so);
   tracker::EngineOutput produced;
   auto flush = [&](core::TimeUs t) {
-    for (const auto& m : produced.tracks) {
-      write_msg(cfg.channels.tracks, t, m);
+    for (auto& m : produced.tracks) {
+      if (opt.zero_processing_time) m.processing_time_us = 0;
+      out.write_message(cfg.channels.tracks, t, m);
       ++st.track_lists;
       if (m.status == ssm::track_list_t::STATUS_DEGRADED) ++st.degraded;
       if (m.status == ssm::track_list_t::STATUS_FAULT) ++st.faults;
     }
     for (const auto& m : produced.occlusion) {
-      write_msg(cfg.channels.occlusion, t, m);
+      out.write_message(cfg.channels.occlusion, t, m);
       ++st.occlusion_maps;
     }
     produced.clear();
@@ -119,41 +144,55 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
 
   st.log_duration_s = log.duration_s();
   const std::size_t n = log.size();
+  const auto& index = log.index();
+  const auto& channels = log.channels();
   const std::size_t report_every = std::max<std::size_t>(1, n / 50);
   ssm::laser_scan_t msg;
+  core::TimeUs now = n > 0 ? index.front().utime : 0;
   for (std::size_t e = 0; e < n; ++e) {
     const auto ev = log.event(e);
+    now = std::max(now, ev.utime);
     ++st.events_in;
     // Time passes up to this event first (frames whose wait expired, FAULT lists).
-    engine.poll(ev.utime, produced);
-    flush(ev.utime);
-    if (ev.channel == cfg.channels.tracks || ev.channel == cfg.channels.occlusion) {
+    engine.poll(now, produced);
+    if (!produced.tracks.empty() || !produced.occlusion.empty()) flush(now);
+    const int act = action[index[e].channel_id];
+    if (act == kReplace) {
       ++st.events_replaced;
       continue;
     }
-    out.write(std::string(ev.channel), ev.utime, ev.data, ev.size);
+    // In the file (and the map) the payload follows the channel name.
+    out.copy(ev.channel, ev.utime, ev.data - ev.channel.size(), ev.size);
     ++st.events_copied;
-    if (scanner_of(cfg, ev.channel) >= 0) {
+    if (act >= 0) {
       ++st.scans;
-      if (msg.decode(ev.data, 0, static_cast<int>(ev.size)) < 0) {
+      const auto t0 = Clock::now();
+      const bool ok = decode_scan(ev.data, ev.size, msg) >= 0;
+      const auto t1 = Clock::now();
+      st.decode_s += std::chrono::duration<double>(t1 - t0).count();
+      const std::string& ch = channels[index[e].channel_id];
+      if (!ok) {
         ++st.scan_decode_errors;
-        engine.on_decode_error(std::string(ev.channel));
+        engine.on_decode_error(ch);
       } else {
-        engine.on_scan(msg, std::string(ev.channel), ev.utime, produced);
-        flush(ev.utime);
+        engine.on_scan(msg, ch, now, produced);
+        st.track_s += seconds_since(t1);
+        flush(now);
       }
     }
     if (progress && e % report_every == 0) progress(static_cast<double>(e) / static_cast<double>(n), st);
   }
   // The last frame may still be waiting for a scanner.
-  const core::TimeUs end = log.end_utime() + core::s_to_us(cfg.assembler.max_wait_s);
+  const core::TimeUs end = now + core::s_to_us(cfg.assembler.max_wait_s);
   engine.poll(end, produced);
   produced.tracks.erase(std::remove_if(produced.tracks.begin(), produced.tracks.end(),
                                        [](const auto& m) { return m.status == ssm::track_list_t::STATUS_FAULT; }),
                         produced.tracks.end());
   flush(end);
-  out.flush();
-  st.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const auto fin0 = Clock::now();
+  out.finish();
+  st.write_wait_s = out.producer_wait_s() + seconds_since(fin0);
+  st.wall_s = seconds_since(wall0);
   st.speed_x = st.wall_s > 0 ? st.log_duration_s / st.wall_s : 0.0;
   if (progress) progress(1.0, st);
   return st;

@@ -27,7 +27,14 @@ struct RetrackOptions {
   std::filesystem::path background_file;     // empty: record from the log
   int background_frames = 25;                // scans per scanner when recording from the log
   std::filesystem::path save_background;     // optional: write the recorded background here
+  bool writer_thread = true;                 // write the output on a second thread
+  bool zero_processing_time = false;         // processing_time_us = 0: byte-identical output run to run
 };
+
+// Receive times of a recorded log may step back by a few microseconds (the
+// logger timestamps channels on several threads); steps back up to this are
+// taken as jitter (the engine's time never goes back), longer ones refuse the log.
+inline constexpr std::int64_t kMaxTimeBackstepUs = 100'000;
 
 struct RetrackStats {
   std::int64_t events_in = 0;
@@ -41,6 +48,12 @@ struct RetrackStats {
   double log_duration_s = 0.0;
   double wall_s = 0.0;
   double speed_x = 0.0;                      // log duration / wall time
+  std::int64_t time_backsteps = 0;           // events earlier than the one before (jitter)
+  std::int64_t max_backstep_us = 0;
+  // Where the wall time went (seconds): opening and indexing the log, the
+  // background, decoding scans, the tracker engine, waiting for the writer
+  // (queue full or final flush).
+  double index_s = 0.0, background_s = 0.0, decode_s = 0.0, track_s = 0.0, write_wait_s = 0.0;
   std::string background_source;             // what the background was made from
 };
 
@@ -48,7 +61,8 @@ struct RetrackStats {
 using RetrackProgress = std::function<void(double, const RetrackStats&)>;
 
 // Throws std::runtime_error / config::ConfigError on unusable input (unreadable
-// log, background that does not match, too few scans to record one, existing output).
+// log, background that does not match, too few scans to record one, existing output,
+// receive times that go back by more than kMaxTimeBackstepUs).
 RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progress = {});
 
 }  // namespace ssm::tools
