@@ -269,7 +269,7 @@ void BM_RetrackRealLog(benchmark::State& state, const std::string& impl) {
   }
   std::filesystem::remove(out);
   state.counters["speed_x"] = best.speed_x;
-  state.counters["index_ms"] = 1e3 * best.index_s;
+  state.counters["other_ms"] = 1e3 * best.other_s;
   state.counters["decode_ms"] = 1e3 * best.decode_s;
   state.counters["track_ms"] = 1e3 * best.track_s;
   state.counters["wait_ms"] = 1e3 * best.write_wait_s;

@@ -11,7 +11,10 @@
 #include <iterator>
 #include <limits>
 
+#include <cstring>
+
 #include "event_log_sink.hpp"
+#include "log_stream.hpp"
 #include "retrack.hpp"
 #include "scan_decode.hpp"
 #include "ssm/ground_truth_t.hpp"
@@ -241,6 +244,78 @@ TEST(ScanDecode, AgreesWithLcmGenAndRejectsWhatItRejects) {
   neg.encode(nb.data(), 0, static_cast<int>(nb.size()));
   for (int i = 0; i < 4; ++i) nb[nb.size() - 4 + i] = 0xff;   // nintensities = -1
   EXPECT_EQ(tools::decode_scan(nb.data(), nb.size(), fast), -1);
+}
+
+}  // namespace
+
+namespace {
+
+// LogStream against LogReader: the same events with the smallest chunks
+// (events cross chunk boundaries, one is larger than a chunk), the same
+// errors for corrupt files, a cut-off last event ignored.
+TEST(LogStream, SameEventsAsLogReaderAcrossChunksAndTheSameChecks) {
+  const fs::path dir = scratch("stream");
+  {
+    logger::LogWriter w(dir / "in.lcm");
+    std::vector<uint8_t> big(10000);
+    for (std::size_t i = 0; i < big.size(); ++i) big[i] = static_cast<uint8_t>(i);
+    for (int k = 0; k < 300; ++k)
+      w.write(k % 3 ? "A" : "CHANNEL_B", kT0 + k, big.data(), k == 150 ? big.size() : static_cast<std::size_t>(k * 7 % 900));
+  }
+  const logger::LogReader ref(dir / "in.lcm");
+  std::size_t chunks = 0;
+  tools::LogStream s(dir / "in.lcm", {}, 4096);
+  s.set_hooks({[] { return tools::LogStream::Chunk{}; }, [&](tools::LogStream::Chunk&&) { ++chunks; }});
+  tools::StreamEvent ev;
+  std::size_t i = 0;
+  while (s.next(ev)) {
+    ASSERT_LT(i, ref.size());
+    const auto r = ref.event(i++);
+    EXPECT_EQ(ev.channel, r.channel);
+    EXPECT_EQ(ev.utime, r.utime);
+    EXPECT_EQ(ev.offset, r.offset);
+    ASSERT_EQ(ev.size, r.size);
+    EXPECT_EQ(0, std::memcmp(ev.data, r.data, r.size)) << i;
+    EXPECT_EQ(s.channels()[ev.channel_id], r.channel);
+  }
+  EXPECT_EQ(i, ref.size());
+  EXPECT_EQ(s.bytes_read(), ref.file_bytes());
+  EXPECT_EQ(s.tail_bytes(), 0u);
+  EXPECT_GT(chunks, ref.file_bytes() / 10000);
+
+  // Cut mid-event: the whole events are read, the tail is counted.
+  const std::string all = bytes_of(dir / "in.lcm");
+  const auto cut_at = static_cast<std::size_t>(ref.event(200).offset + 30);
+  std::ofstream(dir / "cut.lcm", std::ios::binary) << all.substr(0, cut_at);
+  tools::LogStream c(dir / "cut.lcm", {}, 4096);
+  std::size_t n = 0;
+  while (c.next(ev)) ++n;
+  EXPECT_EQ(n, 200u);
+  EXPECT_EQ(c.tail_bytes(), 30u);
+
+  // Garbage in the middle and a file that is no log: LogReader's error.
+  std::string bad = all;
+  bad[static_cast<std::size_t>(ref.event(100).offset)] ^= 0x55;
+  std::ofstream(dir / "bad.lcm", std::ios::binary) << bad;
+  std::ofstream(dir / "text.lcm", std::ios::binary) << "hello";
+  for (const char* f : {"bad.lcm", "text.lcm"}) {
+    std::string want, got;
+    try {
+      logger::LogReader r(dir / f);
+    } catch (const logger::LogError& e) {
+      want = e.what();
+    }
+    try {
+      tools::LogStream x(dir / f, {}, 4096);
+      while (x.next(ev)) {
+      }
+    } catch (const logger::LogError& e) {
+      got = e.what();
+    }
+    EXPECT_FALSE(want.empty()) << f;
+    EXPECT_EQ(got, want) << f;
+  }
+  EXPECT_THROW(tools::LogStream(dir / "missing.lcm"), logger::LogError);
 }
 
 }  // namespace

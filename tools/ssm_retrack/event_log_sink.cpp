@@ -107,9 +107,11 @@ void EventLogSink::check_error() {
 }
 
 void EventLogSink::seal() {
-  if (cur_->pieces.empty()) return;
+  if (cur_->pieces.empty() && cur_->input.empty()) return;
   if (!opt_.writer_thread) {
     write_batch(*cur_);
+    if (!cur_->input.empty()) spare_inputs_.push_back(std::move(cur_->input));
+    cur_->input = {};
     cur_->clear();
     return;
   }
@@ -136,6 +138,21 @@ void EventLogSink::seal() {
     next->arena.reserve(opt_.batch_bytes / 4);
   }
   cur_ = std::move(next);
+}
+
+void EventLogSink::end_batch_with(std::vector<uint8_t>&& buffer) {
+  // Even without pieces of its own the batch goes through the queue: batches
+  // sealed earlier (by size) may still point into the buffer.
+  cur_->input = std::move(buffer);
+  seal();
+}
+
+std::vector<uint8_t> EventLogSink::spare_buffer() {
+  std::lock_guard<std::mutex> lk(mu_);
+  if (spare_inputs_.empty()) return {};
+  std::vector<uint8_t> b = std::move(spare_inputs_.back());
+  spare_inputs_.pop_back();
+  return b;
 }
 
 void EventLogSink::write_batch(const Batch& b) {
@@ -195,6 +212,8 @@ void EventLogSink::writer_loop() {
     b->clear();
     {
       std::lock_guard<std::mutex> lk(mu_);
+      if (!b->input.empty()) spare_inputs_.push_back(std::move(b->input));
+      b->input = {};
       if (!err.empty() && error_.empty()) error_ = err;
       free_.push_back(std::move(b));
       --in_flight_;

@@ -37,7 +37,7 @@ class EventLogSink {
   struct Options {
     bool writer_thread = true;
     std::size_t batch_bytes = std::size_t{1} << 20;  // a batch is written when it holds this much
-    std::size_t max_queued_batches = 4;              // then the producer waits for the writer
+    std::size_t max_queued_batches = 8;              // then the producer waits for the writer
   };
 
   // Creates the file; throws logger::WriteError when it exists or cannot be created.
@@ -63,6 +63,13 @@ class EventLogSink {
     commit_new();
   }
 
+  // Ends the current batch, which takes `buffer` along: copy() calls of this
+  // batch (and earlier ones) may point into it. Once written, the buffer
+  // comes back from spare_buffer(): input chunks are recycled, not reallocated.
+  void end_batch_with(std::vector<uint8_t>&& buffer);
+  // A buffer given back after writing, or an empty one.
+  std::vector<uint8_t> spare_buffer();
+
   // Writes everything, stops the writer, closes; throws logger::WriteError
   // when any write failed.
   void finish();
@@ -81,6 +88,7 @@ class EventLogSink {
     std::vector<uint8_t> arena;  // headers and encoded messages
     std::vector<Piece> pieces;
     std::size_t bytes = 0;
+    std::vector<uint8_t> input;  // memory that copied events point into (optional)
     void clear() {
       arena.clear();
       pieces.clear();
@@ -109,6 +117,7 @@ class EventLogSink {
   std::mutex mu_;
   std::condition_variable cv_;
   std::deque<std::unique_ptr<Batch>> full_, free_;
+  std::vector<std::vector<uint8_t>> spare_inputs_;
   std::size_t in_flight_ = 0;  // batches queued or being written
   bool stop_ = false, finished_ = false;
   std::string error_;

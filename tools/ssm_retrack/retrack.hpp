@@ -50,10 +50,10 @@ struct RetrackStats {
   double speed_x = 0.0;                      // log duration / wall time
   std::int64_t time_backsteps = 0;           // events earlier than the one before (jitter)
   std::int64_t max_backstep_us = 0;
-  // Where the wall time went (seconds): opening and indexing the log, the
-  // background, decoding scans, the tracker engine, waiting for the writer
-  // (queue full or final flush).
-  double index_s = 0.0, background_s = 0.0, decode_s = 0.0, track_s = 0.0, write_wait_s = 0.0;
+  // Where the wall time went (seconds): the background (file or log), decoding
+  // scans, the tracker engine, waiting for the writer (queue full or final
+  // flush), and the rest (reading the log, queueing events, encoding the new messages).
+  double background_s = 0.0, decode_s = 0.0, track_s = 0.0, write_wait_s = 0.0, other_s = 0.0;
   std::string background_source;             // what the background was made from
 };
 
