@@ -147,7 +147,7 @@ void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, Engin
     return;
   }
   last_frame_stamp_us_ = frame.stamp_us;
-  const std::int64_t t0 = thread_cpu_us();
+  const std::int64_t t0 = measure_processing_time_ ? thread_cpu_us() : 0;
   const core::FrameOutput& fo = pipeline_.process(frame);
 
   ssm::track_list_t m{};
@@ -178,7 +178,7 @@ void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, Engin
     add_polygons(o, fo.dynamic_occlusion, ssm::polygon_t::KIND_DYNAMIC);
     out.occlusion.push_back(std::move(o));
   }
-  m.processing_time_us = thread_cpu_us() - t0;
+  m.processing_time_us = measure_processing_time_ ? thread_cpu_us() - t0 : 0;
   last_processing_us_ = static_cast<double>(m.processing_time_us);
   count("frames");
   if (degraded_) count("frames_degraded");

@@ -57,6 +57,9 @@ class TrackerEngine {
   double last_processing_time_us() const { return last_processing_us_; }
   double scanner_age_s(int i, core::TimeUs now_us) const { return assembler_.age_s(i, now_us); }
   const core::TrackerPipeline& pipeline() const { return pipeline_; }
+  // Off: processing_time_us = 0 and no CPU clock read per frame (a system
+  // call, two per frame; offline re-tracking wanting byte-identical output).
+  void set_measure_processing_time(bool on) { measure_processing_time_ = on; }
 
  private:
   void process(const core::Frame& frame, core::TimeUs now_us, EngineOutput& out);
@@ -77,6 +80,7 @@ class TrackerEngine {
   int seq_ = 0;
   double last_processing_us_ = 0.0;
   bool degraded_ = false;
+  bool measure_processing_time_ = true;
   std::string degraded_text_;
 };
 

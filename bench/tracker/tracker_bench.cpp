@@ -269,6 +269,7 @@ void BM_RetrackRealLog(benchmark::State& state, const std::string& impl) {
   }
   std::filesystem::remove(out);
   state.counters["speed_x"] = best.speed_x;
+  state.counters["speed_cpu_x"] = best.speed_cpu_x;
   state.counters["other_ms"] = 1e3 * best.other_s;
   state.counters["decode_ms"] = 1e3 * best.decode_s;
   state.counters["track_ms"] = 1e3 * best.track_s;

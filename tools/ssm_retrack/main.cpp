@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
                  "  %lld track lists on %s (%lld degraded, %lld fault), %lld occlusion maps on %s\n"
                  "  %.2f s of log in %.3f s: %.0fx real time\n"
                  "  time: background %.3f s, decode %.3f s, track %.3f s, waiting for the writer %.3f s, reading and the rest %.3f s\n"
+                 "  CPU: %.3f s reading and tracking (%.0fx real time), %.3f s writing\n"
                  "  receive times stepping back (jitter, tolerated): %lld, largest %lld us\n",
                  impl.c_str(), log.c_str(), s.background_source.c_str(), static_cast<long long>(s.events_in),
                  static_cast<long long>(s.events_copied), static_cast<long long>(s.events_replaced),
@@ -93,7 +94,8 @@ int main(int argc, char** argv) {
                  static_cast<long long>(s.track_lists), tracks.c_str(), static_cast<long long>(s.degraded),
                  static_cast<long long>(s.faults), static_cast<long long>(s.occlusion_maps), occlusion.c_str(),
                  s.log_duration_s, s.wall_s, s.speed_x, s.background_s, s.decode_s, s.track_s,
-                 s.write_wait_s, s.other_s, static_cast<long long>(s.time_backsteps),
+                 s.write_wait_s, s.other_s, s.main_cpu_s, s.speed_cpu_x, s.writer_cpu_s,
+                 static_cast<long long>(s.time_backsteps),
                  static_cast<long long>(s.max_backstep_us));
     return 0;
   } catch (const config::ConfigError& e) {

@@ -1,5 +1,7 @@
 #include "retrack.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <map>
@@ -19,6 +21,12 @@
 namespace ssm::tools {
 
 namespace {
+
+double cpu_s(clockid_t clock) {
+  timespec ts{};
+  clock_gettime(clock, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // Scanner index by scan channel, -1 for other channels.
 int scanner_of(const tracker::TrackerConfig& cfg, std::string_view channel) {
@@ -84,6 +92,7 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
     return std::chrono::duration<double>(Clock::now() - t0).count();
   };
   const auto wall0 = Clock::now();
+  const double cpu0 = cpu_s(CLOCK_PROCESS_CPUTIME_ID), main0 = cpu_s(CLOCK_THREAD_CPUTIME_ID);
   RetrackStats st;
   tracker::TrackerConfig cfg = opt.config;
   cfg.impl = opt.impl;
@@ -104,6 +113,7 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
   }
   const auto impls = tracker::tracker_implementations();
   tracker::TrackerEngine engine(cfg, bg, impls.create(cfg.impl, cfg.pipeline.cluster));
+  engine.set_measure_processing_time(!opt.zero_processing_time);
   st.background_s = seconds_since(bg0);
 
   EventLogSink::Options so;
@@ -117,7 +127,6 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
     tracker::EngineOutput produced;
     auto flush = [&](core::TimeUs t) {
       for (auto& m : produced.tracks) {
-        if (opt.zero_processing_time) m.processing_time_us = 0;
         out.write_message(cfg.channels.tracks, t, m);
         ++st.track_lists;
         if (m.status == ssm::track_list_t::STATUS_DEGRADED) ++st.degraded;
@@ -206,6 +215,9 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
   }
   st.wall_s = seconds_since(wall0);
   st.other_s = st.wall_s - st.background_s - st.decode_s - st.track_s - st.write_wait_s;
+  st.main_cpu_s = cpu_s(CLOCK_THREAD_CPUTIME_ID) - main0;
+  st.writer_cpu_s = cpu_s(CLOCK_PROCESS_CPUTIME_ID) - cpu0 - st.main_cpu_s;
+  st.speed_cpu_x = st.main_cpu_s > 0 ? st.log_duration_s / st.main_cpu_s : 0.0;
   st.speed_x = st.wall_s > 0 ? st.log_duration_s / st.wall_s : 0.0;
   if (progress) progress(1.0, st);
   return st;

@@ -28,7 +28,7 @@ struct RetrackOptions {
   int background_frames = 25;                // scans per scanner when recording from the log
   std::filesystem::path save_background;     // optional: write the recorded background here
   bool writer_thread = true;                 // write the output on a second thread
-  bool zero_processing_time = false;         // processing_time_us = 0: byte-identical output run to run
+  bool zero_processing_time = false;         // processing_time_us = 0 (not measured): byte-identical output
 };
 
 // Receive times of a recorded log may step back by a few microseconds (the
@@ -54,6 +54,10 @@ struct RetrackStats {
   // scans, the tracker engine, waiting for the writer (queue full or final
   // flush), and the rest (reading the log, queueing events, encoding the new messages).
   double background_s = 0.0, decode_s = 0.0, track_s = 0.0, write_wait_s = 0.0, other_s = 0.0;
+  // CPU seconds of the reading and tracking thread and of the writer thread;
+  // log duration / main thread CPU: the speed without preemption by other
+  // processes (on a shared machine the wall-clock speed varies run to run).
+  double main_cpu_s = 0.0, writer_cpu_s = 0.0, speed_cpu_x = 0.0;
   std::string background_source;             // what the background was made from
 };
 
