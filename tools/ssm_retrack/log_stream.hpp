@@ -1,7 +1,8 @@
 #pragma once
 // Reads an LCM event log front to back in one pass with read() into small
-// reused chunks, for offline re-tracking. logger::LogReader maps the file
-// and indexes every event before the first one can be used; on the 2-core
+// reused chunks (128 KB: 64-256 KB measured best, 1 MB worse), for offline
+// re-tracking. logger::LogReader maps the file and indexes every event
+// before the first one can be used; on the 2-core
 // VM of this project mapping pages is expensive (a 38 MB trial log: 26-40 ms
 // to touch its mapping, 5-9 ms to read() it through a 256 KB buffer), and
 // re-tracking needs no random access. Same format checks and error wording
@@ -43,7 +44,7 @@ class LogStream {
 
   // Throws logger::LogError when the file cannot be opened.
   explicit LogStream(const std::filesystem::path& path, Hooks hooks = {},
-                     std::size_t chunk_bytes = std::size_t{256} << 10);
+                     std::size_t chunk_bytes = std::size_t{128} << 10);
   ~LogStream();
   LogStream(const LogStream&) = delete;
   LogStream& operator=(const LogStream&) = delete;
