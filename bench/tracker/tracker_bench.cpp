@@ -247,7 +247,7 @@ const std::filesystem::path& real_like_log() {
 }
 
 // Offline re-tracking of the real-like log. Args: dynamic occlusion every N
-// frames (0 = off), writer thread (1) or not (0). Counters: speed_x (log
+// frames (0 = off), writer thread (1) or not (0, ssm_retrack's default). Counters: speed_x (log
 // seconds per wall second, best of the iterations), the time split of the
 // best run (ms), events and MB of the log.
 void BM_RetrackRealLog(benchmark::State& state, const std::string& impl) {
@@ -278,9 +278,9 @@ void BM_RetrackRealLog(benchmark::State& state, const std::string& impl) {
   state.counters["MB"] = static_cast<double>(std::filesystem::file_size(o.log)) * 1e-6;
 }
 BENCHMARK_CAPTURE(BM_RetrackRealLog, legs, std::string("legs"))
-    ->ArgsProduct({{0, 10, 1}, {1}})->Args({0, 0})->Unit(benchmark::kMillisecond)->Iterations(5);
+    ->ArgsProduct({{0, 10, 1}, {0}})->Args({0, 1})->Args({10, 1})->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK_CAPTURE(BM_RetrackRealLog, pcl, std::string("pcl"))
-    ->ArgsProduct({{0, 10, 1}, {1}})->Unit(benchmark::kMillisecond)->Iterations(5);
+    ->ArgsProduct({{0, 10, 1}, {0}})->Unit(benchmark::kMillisecond)->Iterations(5);
 
 }  // namespace
 

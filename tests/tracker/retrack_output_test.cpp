@@ -141,13 +141,14 @@ TEST(RetrackOutput, ByteIdenticalAcrossRunsThreadsAndBatchSizes) {
   write_log(dir / "in.lcm");
   tools::run_retrack(options(dir, "a.lcm"));
   tools::run_retrack(options(dir, "b.lcm"));
-  auto single = options(dir, "c.lcm");
-  single.writer_thread = false;
-  tools::run_retrack(single);
+  auto threaded = options(dir, "c.lcm");
+  threaded.writer_thread = true;
+  tools::run_retrack(threaded);
   auto occl = options(dir, "d.lcm");
   occl.config.pipeline.occlusion_every_n_frames = 3;
   tools::run_retrack(occl);
   occl.out = dir / "e.lcm";
+  occl.writer_thread = true;
   tools::run_retrack(occl);
   const std::string a = bytes_of(dir / "a.lcm");
   EXPECT_GT(a.size(), 0u);

@@ -107,11 +107,11 @@ void EventLogSink::check_error() {
 }
 
 void EventLogSink::seal() {
-  if (cur_->pieces.empty() && cur_->input.empty()) return;
+  if (cur_->pieces.empty() && cur_->inputs.empty()) return;
   if (!opt_.writer_thread) {
     write_batch(*cur_);
-    if (!cur_->input.empty()) spare_inputs_.push_back(std::move(cur_->input));
-    cur_->input = {};
+    for (auto& in : cur_->inputs) spare_inputs_.push_back(std::move(in));
+    cur_->inputs.clear();
     cur_->clear();
     return;
   }
@@ -143,8 +143,10 @@ void EventLogSink::seal() {
 void EventLogSink::end_batch_with(std::vector<uint8_t>&& buffer) {
   // Even without pieces of its own the batch goes through the queue: batches
   // sealed earlier (by size) may still point into the buffer.
-  cur_->input = std::move(buffer);
-  seal();
+  cur_->inputs.push_back(std::move(buffer));
+  // Without a writer thread, writing each chunk right away copies it while
+  // it is still in the cache.
+  if (!opt_.writer_thread || cur_->bytes >= opt_.batch_bytes) seal();
 }
 
 std::vector<uint8_t> EventLogSink::spare_buffer() {
@@ -212,8 +214,8 @@ void EventLogSink::writer_loop() {
     b->clear();
     {
       std::lock_guard<std::mutex> lk(mu_);
-      if (!b->input.empty()) spare_inputs_.push_back(std::move(b->input));
-      b->input = {};
+      for (auto& in : b->inputs) spare_inputs_.push_back(std::move(in));
+      b->inputs.clear();
       if (!err.empty() && error_.empty()) error_ = err;
       free_.push_back(std::move(b));
       --in_flight_;

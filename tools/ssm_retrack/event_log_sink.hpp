@@ -4,10 +4,10 @@
 // from 0, utime, channel length, payload length; then channel and payload),
 // but without stdio and without copying events that are already in memory.
 //
-// Copied events are not copied at all in user space: the writer keeps a
-// pointer to their channel name and payload (the memory-mapped input log,
-// where the payload follows the channel name) and hands them to writev()
-// next to a fresh header with the new event number. New messages are encoded
+// Copied events are not copied again in user space: the writer keeps a
+// pointer to their channel name and payload (in the chunk of the input log
+// they were read into, where the payload follows the channel name) and hands
+// them to writev() next to a fresh header with the new event number. New messages are encoded
 // straight into the writer's own buffer. Events are grouped in batches; with
 // `thread` a writer thread does the system calls (2 cores: read and track on
 // one, write on the other) behind a bounded queue that blocks the producer
@@ -35,9 +35,9 @@ namespace ssm::tools {
 class EventLogSink {
  public:
   struct Options {
-    bool writer_thread = true;
+    bool writer_thread = false;
     std::size_t batch_bytes = std::size_t{1} << 20;  // a batch is written when it holds this much
-    std::size_t max_queued_batches = 8;              // then the producer waits for the writer
+    std::size_t max_queued_batches = 3;              // then the producer waits for the writer
   };
 
   // Creates the file; throws logger::WriteError when it exists or cannot be created.
@@ -63,9 +63,10 @@ class EventLogSink {
     commit_new();
   }
 
-  // Ends the current batch, which takes `buffer` along: copy() calls of this
-  // batch (and earlier ones) may point into it. Once written, the buffer
-  // comes back from spare_buffer(): input chunks are recycled, not reallocated.
+  // The current batch takes `buffer` along (copy() calls of this batch and
+  // earlier ones may point into it) and is handed to the writer when it holds
+  // batch_bytes. Once written, the buffer comes back from spare_buffer():
+  // input chunks are recycled, not reallocated.
   void end_batch_with(std::vector<uint8_t>&& buffer);
   // A buffer given back after writing, or an empty one.
   std::vector<uint8_t> spare_buffer();
@@ -88,7 +89,7 @@ class EventLogSink {
     std::vector<uint8_t> arena;  // headers and encoded messages
     std::vector<Piece> pieces;
     std::size_t bytes = 0;
-    std::vector<uint8_t> input;  // memory that copied events point into (optional)
+    std::vector<std::vector<uint8_t>> inputs;  // memory that copied events point into (optional)
     void clear() {
       arena.clear();
       pieces.clear();

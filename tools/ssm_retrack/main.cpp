@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   std::string log, out, impl = "legs", config_file = "config/tracker/nist.yaml", cell_file, background,
                         save_background, tracks = "TRACKS", occlusion = "OCCLUSION", log_level = "info";
   int frames = 25, occl_every = -1;
-  bool quiet = false, single_thread = false, zero_time = false;
+  bool quiet = false, writer_thread = false, zero_time = false;
   app.add_option("LOG", log, "input LCM log")->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", out, "output LCM log (never overwritten)")->required();
   app.add_option("--impl", impl, "tracker implementation")->capture_default_str();
@@ -39,8 +39,9 @@ int main(int argc, char** argv) {
   app.add_option("--occlusion-every", occl_every,
                  "dynamic occlusion every N-th frame, 0 = off (default: the configuration's)")
       ->check(CLI::NonNegativeNumber);
-  app.add_flag("--single-thread", single_thread,
-               "write the output on the tracking thread (default: a second thread writes)");
+  app.add_flag("--writer-thread", writer_thread,
+               "write the output on a second thread (default: the reading and tracking thread writes each "
+               "chunk while it is in the cache, which was faster on a loaded 2-core machine)");
   app.add_flag("--zero-processing-time", zero_time,
                "write processing_time_us = 0 in the new TRACKS, so that two runs give byte-identical files "
                "(track_compare's processing-time percentiles are then 0)");
@@ -70,7 +71,7 @@ int main(int argc, char** argv) {
   opt.background_file = background;
   opt.background_frames = frames;
   opt.save_background = save_background;
-  opt.writer_thread = !single_thread;
+  opt.writer_thread = writer_thread;
   opt.zero_processing_time = zero_time;
   auto progress = [&](double f, const tools::RetrackStats& s) {
     if (quiet) return;

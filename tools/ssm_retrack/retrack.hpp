@@ -27,7 +27,7 @@ struct RetrackOptions {
   std::filesystem::path background_file;     // empty: record from the log
   int background_frames = 25;                // scans per scanner when recording from the log
   std::filesystem::path save_background;     // optional: write the recorded background here
-  bool writer_thread = true;                 // write the output on a second thread
+  bool writer_thread = false;                // write the output on a second thread (measured slower here)
   bool zero_processing_time = false;         // processing_time_us = 0 (not measured): byte-identical output
 };
 
