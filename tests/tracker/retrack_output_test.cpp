@@ -202,6 +202,7 @@ TEST(RetrackOutput, ReceiveTimeJitterIsToleratedAJumpBackIsNot) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("earlier than the one before"), std::string::npos) << e.what();
   }
+  EXPECT_FALSE(fs::exists(dir2 / "out.lcm"));   // the half-written output is removed
 }
 
 TEST(ScanDecode, AgreesWithLcmGenAndRejectsWhatItRejects) {
