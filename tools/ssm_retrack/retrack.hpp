@@ -27,7 +27,14 @@ struct RetrackOptions {
   std::filesystem::path background_file;     // empty: record from the log
   int background_frames = 25;                // scans per scanner when recording from the log
   std::filesystem::path save_background;     // optional: write the recorded background here
+  bool writer_thread = false;                // write the output on a second thread (measured slower here)
+  bool zero_processing_time = false;         // processing_time_us = 0 (not measured): byte-identical output
 };
+
+// Receive times of a recorded log may step back by a few microseconds (the
+// logger timestamps channels on several threads); steps back up to this are
+// taken as jitter (the engine's time never goes back), longer ones refuse the log.
+inline constexpr std::int64_t kMaxTimeBackstepUs = 100'000;
 
 struct RetrackStats {
   std::int64_t events_in = 0;
@@ -41,6 +48,16 @@ struct RetrackStats {
   double log_duration_s = 0.0;
   double wall_s = 0.0;
   double speed_x = 0.0;                      // log duration / wall time
+  std::int64_t time_backsteps = 0;           // events earlier than the one before (jitter)
+  std::int64_t max_backstep_us = 0;
+  // Where the wall time went (seconds): the background (file or log), decoding
+  // scans, the tracker engine, waiting for the writer (queue full or final
+  // flush), and the rest (reading the log, queueing events, encoding the new messages).
+  double background_s = 0.0, decode_s = 0.0, track_s = 0.0, write_wait_s = 0.0, other_s = 0.0;
+  // CPU seconds of the reading and tracking thread and of the writer thread;
+  // log duration / main thread CPU: the speed without preemption by other
+  // processes (on a shared machine the wall-clock speed varies run to run).
+  double main_cpu_s = 0.0, writer_cpu_s = 0.0, speed_cpu_x = 0.0;
   std::string background_source;             // what the background was made from
 };
 
@@ -48,7 +65,8 @@ struct RetrackStats {
 using RetrackProgress = std::function<void(double, const RetrackStats&)>;
 
 // Throws std::runtime_error / config::ConfigError on unusable input (unreadable
-// log, background that does not match, too few scans to record one, existing output).
+// log, background that does not match, too few scans to record one, existing output,
+// receive times that go back by more than kMaxTimeBackstepUs).
 RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progress = {});
 
 }  // namespace ssm::tools
