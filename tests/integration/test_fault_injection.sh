@@ -75,8 +75,9 @@ echo "== trial"
 # Scenario time 0 = the first GROUND_TRUTH sample in the (growing) log.
 t0_us=
 for _ in $(seq 100); do
-  t0_us=$("$BIN/ssm_logtool" dump --salvage --channel GROUND_TRUTH "$work/trial.lcm" 2>/dev/null |
-          head -1 | python3 -c 'import json,sys; l=sys.stdin.readline(); print(json.loads(l)["utime"] if l else "")')
+  # (|| true: the log may not exist yet, and head closes the pipe early)
+  t0_us=$({ "$BIN/ssm_logtool" dump --salvage --channel GROUND_TRUTH "$work/trial.lcm" 2>/dev/null |
+            head -1 | python3 -c 'import json,sys; l=sys.stdin.readline(); print(json.loads(l)["utime"] if l else "")'; } || true)
   [[ -n $t0_us ]] && break
   sleep 0.1
 done
