@@ -16,17 +16,7 @@ namespace ssm::logger {
 
 namespace {
 
-uint64_t be(const uint8_t* p, int n) {
-  uint64_t v = 0;
-  for (int i = 0; i < n; ++i) v = (v << 8) | p[i];
-  return v;
-}
-
-std::string hex32(uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08x", v);
-  return buf;
-}
+uint64_t be(const uint8_t* p, int n) { return read_big_endian(p, n); }
 
 }  // namespace
 

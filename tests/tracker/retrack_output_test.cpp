@@ -30,12 +30,7 @@ using core::TimeUs;
 
 constexpr TimeUs kT0 = 1'700'000'000'000'000;
 
-fs::path scratch(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("ssm_retrack_out_test_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return test::scratch_dir("ssm_retrack_out_test", name); }
 
 std::string bytes_of(const fs::path& f) {
   std::ifstream in(f, std::ios::binary);

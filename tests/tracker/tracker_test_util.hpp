@@ -1,6 +1,9 @@
 #pragma once
 // Shared by the tracker process tests: the NIST cell and config, an empty-cell
 // background by ray casting, and synthetic laser_scan_t messages.
+#include <unistd.h>
+
+#include <filesystem>
 #include <string>
 
 #include "lcm_convert.hpp"
@@ -9,6 +12,15 @@
 #include "tracker_config.hpp"
 
 namespace ssm::test {
+
+// A fresh directory under the temp dir for one test (per process, so parallel runs don't collide).
+inline std::filesystem::path scratch_dir(const std::string& prefix, const std::string& name) {
+  namespace fs = std::filesystem;
+  const fs::path d = fs::temp_directory_path() / (prefix + "_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
 
 inline std::string source(const std::string& rel) { return std::string(SSM_SOURCE_DIR) + "/" + rel; }
 

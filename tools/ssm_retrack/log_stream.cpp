@@ -15,17 +15,8 @@ namespace ssm::tools {
 
 namespace {
 
-uint64_t be(const uint8_t* p, int n) {
-  uint64_t v = 0;
-  for (int i = 0; i < n; ++i) v = (v << 8) | p[i];
-  return v;
-}
-
-std::string hex32(uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08x", v);
-  return buf;
-}
+uint64_t be(const uint8_t* p, int n) { return logger::read_big_endian(p, n); }
+using logger::hex32;
 
 }  // namespace
 
