@@ -15,6 +15,9 @@ TrackerApp::TrackerApp(lcm::LCM& lcm, const common::Clock& clock, const TrackerC
       cfg_(cfg),
       engine_(cfg, background, std::move(clusterer)),
       health_(lcm, "tracker", cfg.channels.tracks, cfg.health_rate_hz, cfg.channels.health) {
+  // TRACKS leave before the frame's dynamic occlusion is computed: the
+  // monitor decides on them (scan-to-command latency); OCCLUSION follows.
+  engine_.set_tracks_sink([this](const ssm::track_list_t& m) { lcm_.publish(cfg_.channels.tracks, &m); });
   for (const auto& s : cfg_.cell.scanners) {
     const std::string ch = cfg_.scan_channel(s.id);
     subs_.push_back(lcm_.subscribe(ch, &TrackerApp::on_message, this));

@@ -148,7 +148,7 @@ void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, Engin
   }
   last_frame_stamp_us_ = frame.stamp_us;
   const std::int64_t t0 = measure_processing_time_ ? thread_cpu_us() : 0;
-  const core::FrameOutput& fo = pipeline_.process(frame);
+  pipeline_.process_tracks(frame);
 
   ssm::track_list_t m{};
   m.utime = frame.stamp_us;
@@ -170,6 +170,16 @@ void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, Engin
   degraded_text_ = missing;
   m.status = degraded_ ? ssm::track_list_t::STATUS_DEGRADED : ssm::track_list_t::STATUS_OK;
   m.status_text = degraded_ ? "degraded: " + missing : "ok";
+  m.processing_time_us = measure_processing_time_ ? thread_cpu_us() - t0 : 0;
+  last_processing_us_ = static_cast<double>(m.processing_time_us);
+  count("frames");
+  if (degraded_) count("frames_degraded");
+  if (tracks_sink_) {
+    tracks_sink_(m);   // published now; the occlusion below follows it
+  } else {
+    out.tracks.push_back(std::move(m));
+  }
+  const core::FrameOutput& fo = pipeline_.process_occlusion(frame);
   if (fo.occlusion_updated) {
     ssm::occlusion_map_t o{};
     o.utime = frame.stamp_us;
@@ -178,11 +188,11 @@ void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, Engin
     add_polygons(o, fo.dynamic_occlusion, ssm::polygon_t::KIND_DYNAMIC);
     out.occlusion.push_back(std::move(o));
   }
-  m.processing_time_us = measure_processing_time_ ? thread_cpu_us() - t0 : 0;
-  last_processing_us_ = static_cast<double>(m.processing_time_us);
-  count("frames");
-  if (degraded_) count("frames_degraded");
-  out.tracks.push_back(std::move(m));
+  if (!tracks_sink_ && measure_processing_time_) {
+    // Offline the TRACKS are not out yet: their time covers the whole frame.
+    out.tracks.back().processing_time_us = thread_cpu_us() - t0;
+    last_processing_us_ = static_cast<double>(out.tracks.back().processing_time_us);
+  }
 }
 
 int8_t TrackerEngine::level(core::TimeUs now_us, std::string& text) const {

@@ -10,6 +10,7 @@
 // long, last scan rejected and why, or just missing from this frame); FAULT,
 // without tracks, while no scanner delivers usable scans (published every
 // fault_period_s so that consumers see it rather than mere silence).
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -60,6 +61,12 @@ class TrackerEngine {
   // Off: processing_time_us = 0 and no CPU clock read per frame (a system
   // call, two per frame; offline re-tracking wanting byte-identical output).
   void set_measure_processing_time(bool on) { measure_processing_time_ = on; }
+  // Live use: each frame's TRACKS go to `sink` as soon as the tracks are
+  // known, before the frame's dynamic occlusion is computed (the monitor
+  // decides on TRACKS; OCCLUSION follows a fraction of a millisecond later).
+  // processing_time_us then covers the tracks only. Unset (offline): both go
+  // to EngineOutput in that order.
+  void set_tracks_sink(std::function<void(const ssm::track_list_t&)> sink) { tracks_sink_ = std::move(sink); }
 
  private:
   void process(const core::Frame& frame, core::TimeUs now_us, EngineOutput& out);
@@ -78,6 +85,7 @@ class TrackerEngine {
   core::TimeUs last_fault_us_ = 0;
   core::TimeUs last_frame_stamp_us_ = 0;
   int seq_ = 0;
+  std::function<void(const ssm::track_list_t&)> tracks_sink_;
   double last_processing_us_ = 0.0;
   bool degraded_ = false;
   bool measure_processing_time_ = true;

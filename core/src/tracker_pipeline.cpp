@@ -22,6 +22,11 @@ TrackerPipeline::TrackerPipeline(const CellConfig& cell, const Background& backg
 }
 
 const FrameOutput& TrackerPipeline::process(const Frame& frame) {
+  process_tracks(frame);
+  return process_occlusion(frame);
+}
+
+const FrameOutput& TrackerPipeline::process_tracks(const Frame& frame) {
   out_.stamp_us = frame.stamp_us;
   fg_.clear();
   const std::size_t n = std::min(frame.scans.size(), projectors_.size());
@@ -37,8 +42,12 @@ const FrameOutput& TrackerPipeline::process(const Frame& frame) {
   merge_duplicate_legs(out_.legs, params_.legs.merge_distance_m);
   out_.humans = group_legs(out_.legs, params_.legs);
   tracks_.update(out_.humans, frame.stamp_us);
-
   out_.occlusion_updated = false;
+  return out_;
+}
+
+const FrameOutput& TrackerPipeline::process_occlusion(const Frame& frame) {
+  const std::size_t n = std::min(frame.scans.size(), projectors_.size());
   if (params_.occlusion_every_n_frames > 0 && frames_ % params_.occlusion_every_n_frames == 0) {
     std::vector<ScannerView> now, bg;
     for (std::size_t i = 0; i < n; ++i) {

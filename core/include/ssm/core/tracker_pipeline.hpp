@@ -43,7 +43,14 @@ class TrackerPipeline {
                   const PipelineParams& params, std::unique_ptr<Clusterer> clusterer);
 
   // Frame scans are indexed like cell.scanners and already checked.
+  // process = process_tracks + process_occlusion on the same frame. The split
+  // lets a live tracker publish the tracks (the latency-critical output)
+  // before it spends time on the frame's dynamic occlusion.
   const FrameOutput& process(const Frame& frame);
+  const FrameOutput& process_tracks(const Frame& frame);
+  // Dynamic occlusion of the frame last given to process_tracks (when due);
+  // `frame` must be that frame.
+  const FrameOutput& process_occlusion(const Frame& frame);
 
   const std::vector<Track>& tracks() const { return tracks_.tracks(); }
   const std::vector<Polygon>& static_occlusion() const { return static_occlusion_; }
