@@ -67,11 +67,16 @@ std::string ScannerServer::make_telegram(double t_s, const core::Scene& scene) {
 }
 
 void ScannerServer::update(double t_s, const std::function<core::Scene(double)>& scene_at) {
-  while (next_scan_s_ <= t_s) {
+  send_due(t_s);   // first: a due telegram must not wait for the next ray cast
+  while (next_scan_s_ <= t_s + kMeasureAheadS) {
     pending_.push_back({next_scan_s_ + cfg_.latency_s, make_telegram(next_scan_s_, scene_at(next_scan_s_))});
     ++stats_.scans_measured;
     next_scan_s_ += period_s_;
   }
+  send_due(t_s);   // a scan measured late (the simulator was held up) leaves at once
+}
+
+void ScannerServer::send_due(double t_s) {
   while (!pending_.empty() && pending_.front().send_s <= t_s) {
     for (auto& c : clients_)   // none while unplugged: the telegram is lost
       if (c.streaming) {
@@ -80,7 +85,7 @@ void ScannerServer::update(double t_s, const std::function<core::Scene(double)>&
       }
     pending_.pop_front();
   }
-  for (auto& c : clients_) c.peer->flush();
+  for (auto& c : clients_) c.peer->flush();   // also what an earlier send left (POLLOUT)
   const auto before = clients_.size();
   std::erase_if(clients_, [](const Client& c) { return !c.peer->open(); });
   if (clients_.size() != before) {
@@ -143,7 +148,7 @@ void ScannerServer::add_poll_fds(std::vector<pollfd>& fds) const {
 }
 
 double ScannerServer::next_event_s() const {
-  double next = next_scan_s_;
+  double next = next_scan_s_ - kMeasureAheadS;
   if (!pending_.empty()) next = std::min(next, pending_.front().send_s);
   return next;
 }

@@ -2,6 +2,12 @@
 // One simulated SICK scanner: measures scans on its schedule (ray-cast through
 // core::raycast, with noise and dropouts), holds each telegram back latency_s,
 // then streams it in CoLa-A to every client that sent `sEN LMDscandata 1`.
+//
+// A telegram is computed up to kMeasureAheadS before its scan instant (the
+// world at that instant is known: the scenario's people follow fixed
+// trajectories), so the ~0.2 ms of ray casting and formatting does not delay
+// it: it leaves at scan instant + latency_s, a device's fixed latency, and the
+// simulator's own cost does not show as scanner (or driver) latency.
 #include <poll.h>
 
 #include <cstdint>
@@ -35,9 +41,13 @@ class ScannerServer {
                 double first_scan_s, double drift_ppm);
   ~ScannerServer();
 
-  // Measures every scan due by t_s (scene_at(t) gives the world at time t) and
-  // sends every telegram whose latency has passed.
+  static constexpr double kMeasureAheadS = 0.005;
+
+  // Sends every telegram whose send time has come, then measures every scan
+  // due by t_s + kMeasureAheadS (scene_at(t) gives the world at time t).
   void update(double t_s, const std::function<core::Scene(double)>& scene_at);
+  // Sends every telegram whose send time has come (update does this too).
+  void send_due(double t_s);
   // Accepts connections and reads requests; call when poll() wakes up.
   void service();
   void add_poll_fds(std::vector<pollfd>& fds) const;

@@ -80,12 +80,7 @@ void SimApp::publish_health(core::TimeUs now_us) {
 }
 
 void SimApp::apply_faults(double t_s) {
-  for (auto& s : scanners_) {
-    const bool unplugged = std::any_of(scenario_.faults.begin(), scenario_.faults.end(), [&](const auto& f) {
-      return f.scanner_id == s->config().id && f.active_at(t_s);
-    });
-    s->set_plugged_in(!unplugged);
-  }
+  for (auto& s : scanners_) s->set_plugged_in(!core::scanner_unplugged_at(scenario_.faults, s->config().id, t_s));
 }
 
 bool SimApp::run_once() {
@@ -106,6 +101,7 @@ bool SimApp::run_once() {
 
   t = elapsed_s();
   apply_faults(t);
+  for (auto& s : scanners_) s->send_due(t);   // first: telegrams leave on time
   for (auto& s : scanners_) s->service();
   robot_->service(t);
   robot_->update(t);

@@ -151,18 +151,21 @@ void MonitorApp::decide_now(TimeUs now, const char* trigger) {
   last_decision_us_ = now;
   health_.count("decisions");
 
+  // Outputs first, then the log line: a write to the log file must not delay a command.
   const bool changed = !command_sent_ || !(decision_.command == sent_);
   if (changed) {
     health_.count("command_changes");
-    spdlog::info("ssm_monitor: {} ({}: {})", core::to_string(decision_.command.op), trigger, decision_.reason);
     publish_command(now);
-  } else if (decision_.failsafe && decision_.reason != last_reason_logged_ && log_allowed("failsafe", now)) {
-    spdlog::warn("ssm_monitor: {}", decision_.reason);
-    last_reason_logged_ = decision_.reason;
   }
   if (s_.publish_status) {
     const ssm::ssm_status_t st = to_lcm(decision_, s_.decision.mode, now);
     lcm_.publish(s_.channels.status, &st);
+  }
+  if (changed) {
+    spdlog::info("ssm_monitor: {} ({}: {})", core::to_string(decision_.command.op), trigger, decision_.reason);
+  } else if (decision_.failsafe && decision_.reason != last_reason_logged_ && log_allowed("failsafe", now)) {
+    spdlog::warn("ssm_monitor: {}", decision_.reason);
+    last_reason_logged_ = decision_.reason;
   }
 }
 

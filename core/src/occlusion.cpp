@@ -21,8 +21,9 @@ bool crossing(Point2 a, Point2 b, Point2 c, Point2 d, double& t, double& u) {
   return t > kEps && t < 1.0 - kEps && u > kEps && u < 1.0 - kEps;
 }
 
-bool segment_touches_polygon(Point2 a, Point2 b, const Polygon& poly) {
-  if (contains(poly, a) || contains(poly, b)) return true;
+// Whether ab crosses the polygon's boundary; with both ends outside, the same as
+// whether it touches the polygon (the callers know the ends are outside).
+bool segment_crosses_boundary(Point2 a, Point2 b, const Polygon& poly) {
   double t, u;
   for (std::size_t i = 0, n = poly.size(); i < n; ++i)
     if (crossing(a, b, poly[i], poly[(i + 1) % n], t, u)) return true;
@@ -69,10 +70,38 @@ Graph scanner_graph(const ScannerView& view, const Polygon& area, const Occlusio
   const int n = std::min<int>(proj.beam_count(), static_cast<int>(ranges.size()));
   Graph g;
   if (n == 0) return g;
-  auto rng = [&](int i) { return range_or_max(ranges[i], sc); };
-  auto pt = [&](int i) { return proj.point(i, rng(i)); };
+  // Every beam's range, point and side of the area, once (the runs below look
+  // at each many times).
+  std::vector<double> range_m(n);
+  std::vector<Point2> point(n);
+  std::vector<char> is_outside(n, 0);
   const bool has_area = area.size() >= 3;
-  auto outside = [&](int i) { return has_area && !contains(area, pt(i)); };
+  for (int i = 0; i < n; ++i) {
+    range_m[i] = range_or_max(ranges[i], sc);
+    point[i] = proj.point(i, range_m[i]);
+    is_outside[i] = has_area && !contains(area, point[i]);
+  }
+  auto rng = [&](int i) { return range_m[i]; };
+  auto outside = [&](int i) { return is_outside[i] != 0; };
+  // Only asked when both ends are outside (outside() is checked first). Ends
+  // beyond the same side of the area's bounding box cannot cross it: most
+  // chords (echoes on the walls) are settled without the edge tests.
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  if (has_area) {
+    x0 = x1 = area[0].x_m;
+    y0 = y1 = area[0].y_m;
+    for (const Point2 v : area) {
+      x0 = std::min(x0, v.x_m), x1 = std::max(x1, v.x_m);
+      y0 = std::min(y0, v.y_m), y1 = std::max(y1, v.y_m);
+    }
+  }
+  auto chord_outside = [&](int a, int b) {
+    const Point2 p = point[a], q = point[b];
+    if ((p.x_m > x1 && q.x_m > x1) || (p.x_m < x0 && q.x_m < x0) || (p.y_m > y1 && q.y_m > y1) ||
+        (p.y_m < y0 && q.y_m < y0))
+      return true;
+    return !segment_crosses_boundary(p, q, area);
+  };
 
   std::vector<int> kept{0};
   int s = 0;
@@ -80,12 +109,12 @@ Graph scanner_graph(const ScannerView& view, const Polygon& area, const Occlusio
   for (int e = 1; e < n; ++e) {
     const bool span_ok = (e - s) * sc.resolution_rad <= params.max_merge_span_rad;
     const bool same = same_ok && span_ok && std::abs(rng(e) - rng(s)) <= params.same_range_m;
-    const bool out = out_ok && outside(e) && !segment_touches_polygon(pt(s), pt(e), area);
+    const bool out = out_ok && outside(e) && chord_outside(s, e);
     if (same || out || e == s + 1) {
       // e == s + 1: a two-point run drops nothing, so it is always fine.
       if (e == s + 1) {
         same_ok = span_ok && std::abs(rng(e) - rng(s)) <= params.same_range_m;
-        out_ok = outside(s) && outside(e) && !segment_touches_polygon(pt(s), pt(e), area);
+        out_ok = outside(s) && outside(e) && chord_outside(s, e);
       } else {
         same_ok = same;
         out_ok = out;
@@ -96,11 +125,11 @@ Graph scanner_graph(const ScannerView& view, const Polygon& area, const Occlusio
     kept.push_back(e - 1);
     s = e - 1;
     same_ok = std::abs(rng(e) - rng(s)) <= params.same_range_m;
-    out_ok = outside(s) && outside(e) && !segment_touches_polygon(pt(s), pt(e), area);
+    out_ok = outside(s) && outside(e) && chord_outside(s, e);
   }
   if (kept.back() != n - 1) kept.push_back(n - 1);
 
-  for (int i : kept) g.nodes.push_back(pt(i));
+  for (int i : kept) g.nodes.push_back(point[i]);
   const int k = static_cast<int>(g.nodes.size());
   g.nodes.push_back(proj.origin());
   g.edges.emplace_back(k, 0);
@@ -133,20 +162,35 @@ Graph merge_graphs(const std::vector<Graph>& graphs) {
     const Point2 a = g.nodes[g.edges[i].first], b = g.nodes[g.edges[i].second];
     box[i] = {std::min(a.x_m, b.x_m), std::min(a.y_m, b.y_m), std::max(a.x_m, b.x_m), std::max(a.y_m, b.y_m)};
   }
-  for (int i = 0; i < m; ++i)
-    for (int j = i + 1; j < m; ++j) {
-      if (box[i].x1 < box[j].x0 || box[j].x1 < box[i].x0 || box[i].y1 < box[j].y0 || box[j].y1 < box[i].y0)
-        continue;
+  // Sweep in x: only pairs whose x-extents overlap are tested. The crossings
+  // are then numbered in (i, j) order, as a test of every pair would number them.
+  std::vector<int> by_x0(m);
+  for (int i = 0; i < m; ++i) by_x0[i] = i;
+  std::sort(by_x0.begin(), by_x0.end(), [&](int a, int b) { return box[a].x0 < box[b].x0; });
+  struct Crossing { int i, j; double t, u; };
+  std::vector<Crossing> found;
+  for (int p = 0; p < m; ++p) {
+    const int e = by_x0[p];
+    for (int q = p + 1; q < m && box[by_x0[q]].x0 <= box[e].x1; ++q) {
+      const int i = std::min(e, by_x0[q]), j = std::max(e, by_x0[q]);
+      if (box[i].y1 < box[j].y0 || box[j].y1 < box[i].y0) continue;
       const auto [a, b] = g.edges[i];
       const auto [c, d] = g.edges[j];
       if (a == c || a == d || b == c || b == d) continue;
       double t, u;
-      if (!crossing(g.nodes[a], g.nodes[b], g.nodes[c], g.nodes[d], t, u)) continue;
-      const int node = static_cast<int>(g.nodes.size());
-      g.nodes.push_back(g.nodes[a] + t * (g.nodes[b] - g.nodes[a]));
-      splits[i].emplace_back(t, node);
-      splits[j].emplace_back(u, node);
+      if (crossing(g.nodes[a], g.nodes[b], g.nodes[c], g.nodes[d], t, u)) found.push_back({i, j, t, u});
     }
+  }
+  std::sort(found.begin(), found.end(), [](const Crossing& x, const Crossing& y) {
+    return x.i != y.i ? x.i < y.i : x.j < y.j;
+  });
+  for (const auto& [i, j, t, u] : found) {
+    const int node = static_cast<int>(g.nodes.size());
+    const auto [a, b] = g.edges[i];
+    g.nodes.push_back(g.nodes[a] + t * (g.nodes[b] - g.nodes[a]));
+    splits[i].emplace_back(t, node);
+    splits[j].emplace_back(u, node);
+  }
   std::vector<std::pair<int, int>> edges;
   edges.reserve(m);
   for (int i = 0; i < m; ++i) {
@@ -165,66 +209,85 @@ Graph merge_graphs(const std::vector<Graph>& graphs) {
 
 std::vector<Face> find_faces(const Graph& g) {
   const int n = static_cast<int>(g.nodes.size());
-  // Neighbours of each node sorted counter-clockwise by direction.
-  std::vector<std::vector<int>> adj(n);
-  for (auto [a, b] : g.edges) {
-    if (a == b) continue;
-    adj[a].push_back(b);
-    adj[b].push_back(a);
+  // Neighbours of each node, counter-clockwise by direction, in one array:
+  // node v's are nb[first[v] .. first[v + 1]). Ties in direction go to the
+  // smaller node number.
+  std::vector<int> first(n + 1, 0);
+  for (auto [a, b] : g.edges)
+    if (a != b) {
+      ++first[a + 1];
+      ++first[b + 1];
+    }
+  for (int v = 0; v < n; ++v) first[v + 1] += first[v];
+  std::vector<int> nb(first[n]);
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (auto [a, b] : g.edges)
+      if (a != b) {
+        nb[fill[a]++] = b;
+        nb[fill[b]++] = a;
+      }
   }
+  std::vector<std::pair<double, int>> around;   // (direction, neighbour) of one node
+  int write = 0;
   for (int v = 0; v < n; ++v) {
-    auto& nb = adj[v];
-    std::sort(nb.begin(), nb.end());
-    nb.erase(std::unique(nb.begin(), nb.end()), nb.end());
+    const int begin = first[v], end = first[v + 1];
+    first[v] = write;
+    around.clear();
     const Point2 pv = g.nodes[v];
-    std::sort(nb.begin(), nb.end(), [&](int a, int b) {
-      const Point2 da = g.nodes[a] - pv, db = g.nodes[b] - pv;
-      return std::atan2(da.y_m, da.x_m) < std::atan2(db.y_m, db.x_m);
-    });
+    for (int k = begin; k < end; ++k) {
+      const Point2 d = g.nodes[nb[k]] - pv;
+      around.emplace_back(std::atan2(d.y_m, d.x_m), nb[k]);
+    }
+    std::sort(around.begin(), around.end());
+    for (std::size_t k = 0; k < around.size(); ++k)
+      if (k == 0 || around[k].second != around[k - 1].second || around[k].first != around[k - 1].first)
+        nb[write++] = around[k].second;   // a duplicate edge once
   }
+  first[n] = write;
+  auto degree = [&](int v) { return first[v + 1] - first[v]; };
   auto pos_of = [&](int v, int u) {
-    const auto& nb = adj[v];
-    return static_cast<int>(std::find(nb.begin(), nb.end(), u) - nb.begin());
+    return static_cast<int>(std::find(nb.begin() + first[v], nb.begin() + first[v + 1], u) - nb.begin()) -
+           first[v];
   };
-  std::vector<std::vector<char>> used(n);
-  std::size_t half_edges = 0;
-  for (int v = 0; v < n; ++v) {
-    used[v].assign(adj[v].size(), 0);
-    half_edges += adj[v].size();
-  }
+  std::vector<char> used(static_cast<std::size_t>(write), 0);   // per directed edge first[u] + k
+  const auto half_edges = static_cast<std::size_t>(write);
   std::vector<Face> faces;
+  std::vector<int> cycle;
   for (int u0 = 0; u0 < n; ++u0)
-    for (std::size_t k0 = 0; k0 < adj[u0].size(); ++k0) {
-      if (used[u0][k0]) continue;
-      std::vector<int> cycle;
-      int u = u0, k = static_cast<int>(k0);
+    for (int k0 = 0; k0 < degree(u0); ++k0) {
+      if (used[first[u0] + k0]) continue;
+      cycle.clear();
+      int u = u0, k = k0;
       bool closed = false;
       for (std::size_t step = 0; step <= half_edges; ++step) {
-        used[u][k] = 1;
+        used[first[u] + k] = 1;
         cycle.push_back(u);
-        const int v = adj[u][k];
+        const int v = nb[first[u] + k];
         // At v, the edge with the smallest clockwise angle from the way back to u.
         const int back = pos_of(v, u);
-        const int deg = static_cast<int>(adj[v].size());
+        const int deg = degree(v);
         const int next = (back - 1 + deg) % deg;
         u = v;
         k = next;
-        if (u == u0 && k == static_cast<int>(k0)) {
+        if (u == u0 && k == k0) {
           closed = true;
           break;
         }
-        if (used[u][k]) break;
+        if (used[first[u] + k]) break;
       }
       if (!closed || cycle.size() < 3) continue;
       Polygon poly;
+      poly.reserve(cycle.size());
       for (int i : cycle) poly.push_back(g.nodes[i]);
       if (signed_area(poly) <= 0.0) continue;   // outer face of a component (clockwise)
       const auto min_it = std::min_element(cycle.begin(), cycle.end());
       const long shift = min_it - cycle.begin();
-      std::rotate(cycle.begin(), cycle.begin() + shift, cycle.end());
+      std::vector<int> face_nodes(cycle.begin() + shift, cycle.end());
+      face_nodes.insert(face_nodes.end(), cycle.begin(), cycle.begin() + shift);
       std::rotate(poly.begin(), poly.begin() + shift, poly.end());
-      Face f{cycle, poly, {}};
-      f.interior = interior_point(poly);
+      Face f{std::move(face_nodes), std::move(poly), {}};
+      f.interior = interior_point(f.polygon);
       faces.push_back(std::move(f));
     }
   return faces;

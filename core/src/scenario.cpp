@@ -152,4 +152,9 @@ Scenario load_scenario(const std::filesystem::path& file) {
   return s;
 }
 
+bool scanner_unplugged_at(const std::vector<ScannerFault>& faults, std::string_view scanner_id, double t_s) {
+  return std::any_of(faults.begin(), faults.end(),
+                     [&](const ScannerFault& f) { return f.scanner_id == scanner_id && f.active_at(t_s); });
+}
+
 }  // namespace ssm::core

@@ -120,6 +120,20 @@ TEST(Scenario, ScannerFaults) {
   EXPECT_TRUE(has_key(error_keys(replace(with_fault, ", duration_s: 2.5", "")), "faults[0].duration_s"));
 }
 
+TEST(Scenario, ScannerUnpluggedAtOverlappingFaults) {
+  // left out 4-6.5 s and 6-7 s (overlapping), right out 5-5.5 s.
+  const std::vector<ScannerFault> faults{{"left", 4.0, 2.5}, {"right", 5.0, 0.5}, {"left", 6.0, 1.0}};
+  EXPECT_FALSE(scanner_unplugged_at(faults, "left", 3.99));
+  EXPECT_TRUE(scanner_unplugged_at(faults, "left", 4.0));
+  EXPECT_TRUE(scanner_unplugged_at(faults, "left", 6.7));    // only the second fault
+  EXPECT_FALSE(scanner_unplugged_at(faults, "left", 7.0));   // plugged back at 6 + 1
+  EXPECT_FALSE(scanner_unplugged_at(faults, "right", 4.9));
+  EXPECT_TRUE(scanner_unplugged_at(faults, "right", 5.2));
+  EXPECT_FALSE(scanner_unplugged_at(faults, "right", 5.5));
+  EXPECT_FALSE(scanner_unplugged_at(faults, "middle", 5.2));  // no fault for it
+  EXPECT_FALSE(scanner_unplugged_at({}, "left", 5.0));
+}
+
 // Field-by-field equality of two cells (names excluded from nothing: all compared).
 void expect_same_cell(const CellConfig& a, const CellConfig& b, const std::string& what) {
   SCOPED_TRACE(what);

@@ -102,5 +102,39 @@ TEST(ScannerServer, StreamsAfterEnableAndUnplugClosesThePortUntilPluggedBackIn) 
   ::close(c);
 }
 
+TEST(ScannerServer, MeasuresAheadAndSendsAtTheScanInstantPlusLatency) {
+  const int port = test_port() + 1;
+  core::ScannerConfig cfg = scanner(port);   // 25 Hz: scans at 0, 0.04, 0.08 s
+  cfg.latency_s = 0.0;
+  ScannerServer server(cfg, "127.0.0.1", 1, 0.0, 0.0);
+  const auto empty_scene = [](double) { return core::Scene{}; };
+  const int c = connect_to(port);
+  ASSERT_GE(c, 0) << "connect: " << std::strerror(errno);
+  service_for(server);
+  const std::string enable = "\x02sEN LMDscandata 1\x03";
+  ASSERT_EQ(::write(c, enable.data(), enable.size()), static_cast<ssize_t>(enable.size()));
+  service_for(server);
+  EXPECT_EQ(read_some(c, 500), "\x02sEA LMDscandata 1\x03");
+  server.update(0.0, empty_scene);
+  EXPECT_EQ(server.stats().telegrams_sent, 1u);
+  EXPECT_NE(read_some(c, 500), "");
+
+  // The next scan (0.04 s) is computed kMeasureAheadS = 5 ms before its instant...
+  server.update(0.034, empty_scene);
+  EXPECT_EQ(server.stats().scans_measured, 1u);
+  EXPECT_NEAR(server.next_event_s(), 0.035, 1e-12);
+  server.update(0.036, empty_scene);
+  EXPECT_EQ(server.stats().scans_measured, 2u);
+  EXPECT_EQ(server.stats().telegrams_sent, 1u);   // ...held until it is due
+  EXPECT_NEAR(server.next_event_s(), 0.04, 1e-12);
+  EXPECT_EQ(read_some(c, 50), "");
+  // ...and sent at its instant (latency 0) without being computed then.
+  server.send_due(0.04);
+  EXPECT_EQ(server.stats().telegrams_sent, 2u);
+  EXPECT_EQ(server.stats().scans_measured, 2u);
+  EXPECT_EQ(read_some(c, 500).rfind("\x02sSN LMDscandata", 0), 0u);
+  ::close(c);
+}
+
 }  // namespace
 }  // namespace ssm::sim

@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ssm/core/cell_config.hpp"
@@ -52,6 +53,9 @@ struct ScannerFault {
   double duration_s = 0.0;
   bool active_at(double t) const { return t >= t_s && t < t_s + duration_s; }
 };
+
+// True when any of the faults has scanner_id's cable pulled at t_s (faults may overlap).
+bool scanner_unplugged_at(const std::vector<ScannerFault>& faults, std::string_view scanner_id, double t_s);
 
 struct Scenario {
   std::string name;
