@@ -10,8 +10,11 @@
 #   1. background: ssm_sim --empty + drivers + tracker --record-background
 #   2. the pipeline and the logger for N seconds of scenario (default 60)
 #   3. stop everything (the robot first), then e2e_latency on the log.
-# --rt starts the pipeline and the logger under SCHED_FIFO (chrt -f 20, inherited
-# by every process), as a cell would run its safety pipeline beside other work.
+# --rt runs the cell real-time (SCHED_FIFO, launch key rt_priority), as a cell
+# would run its safety pipeline beside other work: logger 40 (the instrument:
+# receive times taken on arrival; its writer thread runs at normal priority),
+# sim 30 (the devices: telegrams leave on time), then downstream above upstream,
+# bridge 24, monitor 23, tracker 22, drivers 21 (work in flight finishes first).
 # Leaves DIR/trial.lcm, DIR/e2e.txt (the table), DIR/e2e.json, DIR/e2e_samples.csv,
 # DIR/scenario.yaml, DIR/stalls.txt (machine stalls, stall_probe.py), DIR/machine.txt (load average before/after) and one log per
 # process in DIR/processes/. Exit: 0 measured; 1 a process crashed or nothing was
@@ -61,10 +64,8 @@ for b in ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_
 done
 [[ ${#missing[@]} -eq 0 ]] || die "missing binaries in $bin: ${missing[*]} (cmake --build build --target ${missing[*]})"
 python3 -c 'import yaml' 2>/dev/null || die "python3 with PyYAML is needed"
-rt_prefix=()
 if [[ $rt == 1 ]]; then
   chrt -f 20 true 2>/dev/null || die "--rt: cannot set SCHED_FIFO here (chrt -f 20 failed)"
-  rt_prefix=(chrt -f 20)
 fi
 
 # The scenario: the base file's cycle repeated to cover the run, plus 10 s so
@@ -93,7 +94,20 @@ export LCM_DEFAULT_URL='udpm://239.255.76.67:7667?ttl=0'
 launch=("$root/launch_scripts/ssm_launch")
 common=(--set "SCENARIO=$scenario" --set "OUTDIR=$outdir" --set "LCM_URL=$LCM_DEFAULT_URL" --set "BIN=$bin")
 bg_cfg=(-c "$root/launch_scripts/cells/sim_background.yaml" "${common[@]}" --set "FRAMES=$frames")
-trial_cfg=(-c "$root/launch_scripts/cells/sim_trial.yaml" "${common[@]}" --set "MODE=$mode"
+trial_launch=$root/launch_scripts/cells/sim_trial.yaml
+if [[ $rt == 1 ]]; then
+  # The trial runner's launch file with each process's real-time priority.
+  trial_launch=$outdir/sim_trial_rt.yaml
+  python3 - "$root/launch_scripts/cells/sim_trial.yaml" "$trial_launch" <<'EOF'
+import sys, yaml
+d = yaml.safe_load(open(sys.argv[1]))
+prio = {"logger": 40, "sim": 30, "bridge": 24, "monitor": 23, "tracker": 22, "driver_left": 21, "driver_right": 21}
+for p in d["processes"]:
+    p["rt_priority"] = prio[p["name"]]
+yaml.safe_dump(d, open(sys.argv[2], "w"), sort_keys=False)
+EOF
+fi
+trial_cfg=(-c "$trial_launch" "${common[@]}" --set "MODE=$mode"
            --set "TRACKER=$tracker" --set "FRAMES=$frames")
 cd "$root"  # the launch files' config paths are relative to the project root
 rm -rf "$outdir/processes" "$outdir/trial.lcm" "$outdir/background.yaml" "$outdir"/e2e.* "$outdir"/stalls*.txt
@@ -132,7 +146,7 @@ for ((cpu = 0; cpu < ncpu; cpu++)); do
   taskset -c "$cpu" "${probe_fifo[@]}" python3 "$here/stall_probe.py" "$outdir/stalls.cpu$cpu.txt" &
   probe_pid+=" $!"
 done
-if ! "${rt_prefix[@]}" "${launch[@]}" "${trial_cfg[@]}" start >/dev/null; then
+if ! "${launch[@]}" "${trial_cfg[@]}" start >/dev/null; then
   echo "run_e2e.sh: the pipeline did not start; logs in $outdir/processes/trial" >&2
   exit 1
 fi

@@ -2,6 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <chrono>
 
 #include "ssm/core/lcm_json.hpp"
@@ -44,6 +47,16 @@ void Recorder::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& cha
 }
 
 void Recorder::writer_loop() {
+  // The writer runs at normal priority even when the logger runs real-time
+  // (receive times stay exact, the queue absorbs the delay): file I/O must
+  // never preempt a real-time safety pipeline beside it.
+  int policy = 0;
+  sched_param param{};
+  if (pthread_getschedparam(pthread_self(), &policy, &param) == 0 && (policy == SCHED_FIFO || policy == SCHED_RR)) {
+    param.sched_priority = 0;
+    if (pthread_setschedparam(pthread_self(), SCHED_OTHER, &param) != 0)
+      spdlog::warn("ssm_logger: cannot lower the writer thread to normal scheduling");
+  }
   using Steady = std::chrono::steady_clock;
   const auto flush_period = std::chrono::milliseconds(std::max(opts_.flush_ms, 1));
   auto last_flush = Steady::now();

@@ -6,6 +6,8 @@
 #   - status reports running processes, one log file per process
 #   - kill -9 of a respawn:always process -> it comes back (starts 2, crashes 1);
 #     a respawn:never process that dies is reported as crashed
+#   - rt_priority: SCHED_FIFO N for the process and every thread it starts
+#     (again after a respawn), 0 = normal scheduling
 #   - stop / restart of one process; stop of the cell stops the robot first
 #     (robot_stop command, then the robot process, then the others)
 set -euo pipefail
@@ -19,6 +21,8 @@ cfg=$work/cell.yaml
 cleanup_hook() { "${launch[@]}" -c "$cfg" --set "WORK=$work" stop >/dev/null 2>&1; }
 # snap: one status snapshot; st NAME FIELD reads it.
 snap() { "${L[@]}" status --json >"$work/status.json" || true; }
+# sched PID: "POLICY PRIORITY" of every thread of PID, one line each (stat fields 41 and 40).
+sched() { for t in /proc/$1/task/*; do awk '{sub(/.*\) /, ""); print $39, $38}' "$t/stat"; done | sort -u; }
 st() { python3 -c "import json,sys; r={x['name']:x for x in json.load(open('$work/status.json'))}; print(r['$1']$2)"; }
 
 echo "== 1. a broken configuration names every problem"
@@ -29,6 +33,7 @@ processes:
   - {name: x, host: nowhere, command: health_beacon, respawn: sometimes}
   - {name: x, command: health_beacon, wait_for: [{tcp: "nohost"}], colour: blue}
   - {command: health_beacon}
+  - {name: y, command: health_beacon, rt_priority: 100}
 EOF
 set +e
 out=$("${launch[@]}" -c "$work/bad.yaml" check 2>&1)
@@ -38,7 +43,7 @@ echo "$out"
 [[ $rc == 2 ]] || fail "bad config: exit $rc, want 2"
 for want in "hosts.b:" "hosts.c:" "processes.x.host: 'nowhere'" "processes.x.respawn: 'sometimes'" \
             "processes.x: duplicate name" "processes.x.wait_for[0].tcp: 'nohost'" "processes[1].colour: unknown key" \
-            "processes[2].name: required"; do
+            "processes[2].name: required" "processes.y.rt_priority: '100'"; do
   grep -qF "$want" <<<"$out" || fail "problem '$want' not reported"
 done
 set +e
@@ -60,9 +65,11 @@ processes:
     args: [--name, alpha, --rate, "10"]
     respawn: always
     respawn_delay_s: 0.2
+    rt_priority: 7
   - name: beta
     command: health_beacon
     args: [--name, beta, --start-delay-s, "0.5"]
+    rt_priority: 0
     env: {SSM_TEST_VAR: "beta"}
     wait_for: [{health: alpha, instance: alpha, timeout_s: 10}]
   - name: listener
@@ -100,6 +107,10 @@ done
 [[ $(st shortlived "['state']") == "exited 0" ]] || fail "shortlived: $(st shortlived "['state']"), want exited 0"
 [[ $(st dies "['state']") == "crashed (signal 9)" ]] || fail "dies: $(st dies "['state']"), want crashed (signal 9)"
 grep -q "health_beacon beta started" "$work/run/beta.log" || fail "beta's log does not hold its output"
+# Policy 1 = SCHED_FIFO, 0 = SCHED_OTHER (normal).
+[[ $(sched "$(st alpha "['pid']")") == "1 7" ]] || fail "alpha's threads: '$(sched "$(st alpha "['pid']")")', want SCHED_FIFO 7 (1 7)"
+[[ $(sched "$(st beta "['pid']")") == "0 0" ]] || fail "beta's threads: '$(sched "$(st beta "['pid']")")', want normal (0 0)"
+grep -q "start (SCHED_FIFO 7)" "$work/run/alpha.log" || fail "alpha's log does not say its scheduling"
 # Order: beta only after alpha's HEALTH; gamma after beta's (which starts 0.5 s late).
 python3 - "$work/run" <<'EOF' || fail "wait_for order not respected"
 import json, sys
@@ -119,6 +130,7 @@ snap
 [[ $(st alpha "['state']") == running ]] || fail "alpha not respawned"
 [[ $(st alpha "['starts']") == 2 && $(st alpha "['crashes']") == 1 ]] || fail "alpha: want starts 2, crashes 1"
 [[ $(st alpha "['pid']") != "$pid" ]] || fail "alpha has the old pid"
+[[ $(sched "$(st alpha "['pid']")") == "1 7" ]] || fail "respawned alpha is not SCHED_FIFO 7"
 "$BIN/ssm_health_wait" --process health_beacon --instance alpha --timeout-s 3 || fail "no HEALTH from respawned alpha"
 
 echo "== 4. stop and restart one process"
