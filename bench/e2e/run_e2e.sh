@@ -14,7 +14,9 @@
 # would run its safety pipeline beside other work: logger 40 (the instrument:
 # receive times taken on arrival; its writer thread runs at normal priority),
 # sim 30 (the devices: telegrams leave on time), then downstream above upstream,
-# bridge 24, monitor 23, tracker 22, drivers 21 (work in flight finishes first).
+# bridge 24, monitor 23, tracker 22, drivers 21 (work in flight finishes first);
+# drivers, tracker, monitor and logger share the first CPU (every wake-up along
+# the path is local: no inter-processor interrupt), sim and bridge the last.
 # Leaves DIR/trial.lcm, DIR/e2e.txt (the table), DIR/e2e.json, DIR/e2e_samples.csv,
 # DIR/scenario.yaml, DIR/stalls.txt (machine stalls, stall_probe.py), DIR/machine.txt (load average before/after) and one log per
 # process in DIR/processes/. Exit: 0 measured; 1 a process crashed or nothing was
@@ -102,8 +104,12 @@ if [[ $rt == 1 ]]; then
 import sys, yaml
 d = yaml.safe_load(open(sys.argv[1]))
 prio = {"logger": 40, "sim": 30, "bridge": 24, "monitor": 23, "tracker": 22, "driver_left": 21, "driver_right": 21}
+import os
+cpus = sorted(os.sched_getaffinity(0))
+pipeline_cpu, device_cpu = cpus[0], cpus[-1]
 for p in d["processes"]:
     p["rt_priority"] = prio[p["name"]]
+    p["cpus"] = device_cpu if p["name"] in ("sim", "bridge") else pipeline_cpu
 yaml.safe_dump(d, open(sys.argv[2], "w"), sort_keys=False)
 EOF
 fi

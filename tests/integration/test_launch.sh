@@ -7,7 +7,7 @@
 #   - kill -9 of a respawn:always process -> it comes back (starts 2, crashes 1);
 #     a respawn:never process that dies is reported as crashed
 #   - rt_priority: SCHED_FIFO N for the process and every thread it starts
-#     (again after a respawn), 0 = normal scheduling
+#     (again after a respawn), 0 = normal scheduling; cpus: its CPU affinity
 #   - stop / restart of one process; stop of the cell stops the robot first
 #     (robot_stop command, then the robot process, then the others)
 set -euo pipefail
@@ -33,7 +33,7 @@ processes:
   - {name: x, host: nowhere, command: health_beacon, respawn: sometimes}
   - {name: x, command: health_beacon, wait_for: [{tcp: "nohost"}], colour: blue}
   - {command: health_beacon}
-  - {name: y, command: health_beacon, rt_priority: 100}
+  - {name: y, command: health_beacon, rt_priority: 100, cpus: "1-x"}
 EOF
 set +e
 out=$("${launch[@]}" -c "$work/bad.yaml" check 2>&1)
@@ -43,7 +43,7 @@ echo "$out"
 [[ $rc == 2 ]] || fail "bad config: exit $rc, want 2"
 for want in "hosts.b:" "hosts.c:" "processes.x.host: 'nowhere'" "processes.x.respawn: 'sometimes'" \
             "processes.x: duplicate name" "processes.x.wait_for[0].tcp: 'nohost'" "processes[1].colour: unknown key" \
-            "processes[2].name: required" "processes.y.rt_priority: '100'"; do
+            "processes[2].name: required" "processes.y.rt_priority: '100'" "processes.y.cpus: '1-x'"; do
   grep -qF "$want" <<<"$out" || fail "problem '$want' not reported"
 done
 set +e
@@ -66,6 +66,7 @@ processes:
     respawn: always
     respawn_delay_s: 0.2
     rt_priority: 7
+    cpus: 0
   - name: beta
     command: health_beacon
     args: [--name, beta, --start-delay-s, "0.5"]
@@ -110,7 +111,8 @@ grep -q "health_beacon beta started" "$work/run/beta.log" || fail "beta's log do
 # Policy 1 = SCHED_FIFO, 0 = SCHED_OTHER (normal).
 [[ $(sched "$(st alpha "['pid']")") == "1 7" ]] || fail "alpha's threads: '$(sched "$(st alpha "['pid']")")', want SCHED_FIFO 7 (1 7)"
 [[ $(sched "$(st beta "['pid']")") == "0 0" ]] || fail "beta's threads: '$(sched "$(st beta "['pid']")")', want normal (0 0)"
-grep -q "start (SCHED_FIFO 7)" "$work/run/alpha.log" || fail "alpha's log does not say its scheduling"
+grep -q "start (SCHED_FIFO 7, CPU 0)" "$work/run/alpha.log" || fail "alpha's log does not say its scheduling"
+[[ $(awk '/^Cpus_allowed_list/ {print $2}' "/proc/$(st alpha "['pid']")/status") == 0 ]] || fail "alpha is not on CPU 0 only"
 # Order: beta only after alpha's HEALTH; gamma after beta's (which starts 0.5 s late).
 python3 - "$work/run" <<'EOF' || fail "wait_for order not respected"
 import json, sys
