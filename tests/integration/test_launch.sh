@@ -51,6 +51,9 @@ set +e
 set -e
 
 echo "== 2. start the cell"
+# SCHED_FIFO needs root or CAP_SYS_NICE and RT bandwidth (a container may have none).
+if chrt -f 7 true 2>/dev/null; then alpha_rt=7 alpha_sched="1 7" alpha_note="SCHED_FIFO 7, "; else
+  echo "SKIP the SCHED_FIFO part: chrt -f 7 is not permitted here"; alpha_rt=0 alpha_sched="0 0" alpha_note="normal scheduling, "; fi
 cat >"$cfg" <<EOF
 name: launch_test
 run_dir: \${WORK}/run
@@ -65,7 +68,7 @@ processes:
     args: [--name, alpha, --rate, "10"]
     respawn: always
     respawn_delay_s: 0.2
-    rt_priority: 7
+    rt_priority: $alpha_rt
     cpus: 0
   - name: beta
     command: health_beacon
@@ -109,9 +112,9 @@ done
 [[ $(st dies "['state']") == "crashed (signal 9)" ]] || fail "dies: $(st dies "['state']"), want crashed (signal 9)"
 grep -q "health_beacon beta started" "$work/run/beta.log" || fail "beta's log does not hold its output"
 # Policy 1 = SCHED_FIFO, 0 = SCHED_OTHER (normal).
-[[ $(sched "$(st alpha "['pid']")") == "1 7" ]] || fail "alpha's threads: '$(sched "$(st alpha "['pid']")")', want SCHED_FIFO 7 (1 7)"
+[[ $(sched "$(st alpha "['pid']")") == "$alpha_sched" ]] || fail "alpha's threads: '$(sched "$(st alpha "['pid']")")', want '$alpha_sched'"
 [[ $(sched "$(st beta "['pid']")") == "0 0" ]] || fail "beta's threads: '$(sched "$(st beta "['pid']")")', want normal (0 0)"
-grep -q "start (SCHED_FIFO 7, CPU 0)" "$work/run/alpha.log" || fail "alpha's log does not say its scheduling"
+grep -q "start (${alpha_note}CPU 0)" "$work/run/alpha.log" || fail "alpha's log does not say its scheduling"
 [[ $(awk '/^Cpus_allowed_list/ {print $2}' "/proc/$(st alpha "['pid']")/status") == 0 ]] || fail "alpha is not on CPU 0 only"
 # Order: beta only after alpha's HEALTH; gamma after beta's (which starts 0.5 s late).
 python3 - "$work/run" <<'EOF' || fail "wait_for order not respected"
@@ -132,7 +135,7 @@ snap
 [[ $(st alpha "['state']") == running ]] || fail "alpha not respawned"
 [[ $(st alpha "['starts']") == 2 && $(st alpha "['crashes']") == 1 ]] || fail "alpha: want starts 2, crashes 1"
 [[ $(st alpha "['pid']") != "$pid" ]] || fail "alpha has the old pid"
-[[ $(sched "$(st alpha "['pid']")") == "1 7" ]] || fail "respawned alpha is not SCHED_FIFO 7"
+[[ $(sched "$(st alpha "['pid']")") == "$alpha_sched" ]] || fail "respawned alpha is not '$alpha_sched'"
 "$BIN/ssm_health_wait" --process health_beacon --instance alpha --timeout-s 3 || fail "no HEALTH from respawned alpha"
 
 echo "== 4. stop and restart one process"
