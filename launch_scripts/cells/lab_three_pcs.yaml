@@ -1,6 +1,8 @@
 # Example: the cell on three lab machines (SPEC section 1 and 12). Edit users, hosts
 # and paths; every machine has the project built at the same path (or set root /
-# bin_dir per host). Start from any machine that can ssh to all three without a
+# bin_dir per host). The safety path runs SCHED_FIFO (rt_priority, downstream
+# above upstream); the lab user needs an rtprio limit for that
+# (/etc/security/limits.conf: `lab - rtprio 50`), or drop those lines. Start from any machine that can ssh to all three without a
 # password (ssh-copy-id), e.g.:
 #   launch_scripts/ssm_launch -c launch_scripts/cells/lab_three_pcs.yaml start
 #   launch_scripts/ssm_launch -c launch_scripts/cells/lab_three_pcs.yaml status --health
@@ -21,11 +23,13 @@ processes:
     command: scanner_driver
     args: [--id, left, --host, 192.168.0.1, --port, "2111"]
     respawn: on-failure
+    rt_priority: 21
   - name: driver_right
     host: scanners
     command: scanner_driver
     args: [--id, right, --host, 192.168.0.2, --port, "2111"]
     respawn: on-failure
+    rt_priority: 21
   - name: logger
     host: compute
     command: ssm_logger
@@ -35,6 +39,7 @@ processes:
     command: tracker
     args: [--config, config/tracker/nist.yaml, --cell, config/cells/nist_testbed.yaml]
     respawn: on-failure
+    rt_priority: 22
     wait_for: [{health: scanner_driver, timeout_s: 20}]
   - name: bridge
     host: robot
@@ -42,9 +47,11 @@ processes:
     robot: true                                 # stopped first; STOP published before
     args: [--config, config/robot_bridge/sim.yaml, --cell, config/cells/nist_testbed.yaml]
     respawn: on-failure
+    rt_priority: 24
   - name: monitor
     host: robot
     command: ssm_monitor
     args: [--config, config/ssm_monitor/nist.yaml, --mode, dynamic]
     respawn: on-failure
+    rt_priority: 23
     wait_for: [{health: tracker, timeout_s: 20}, {health: robot_bridge, timeout_s: 20}]
