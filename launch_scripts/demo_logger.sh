@@ -13,7 +13,7 @@ for b in ssm_logger ssm_replay ssm_logtool lcm_stress_publisher; do
   [[ -x "$BIN/$b" ]] || { echo "missing $BIN/$b: build first (cmake --build build --target $b)" >&2; exit 1; }
 done
 if [[ "${SSM_IN_NETNS:-}" != 1 ]]; then
-  exec "$here/tests/integration/netns_run.sh" env SSM_BIN="$BIN" "$0" "$@"
+  exec "$here/launch_scripts/in_netns.sh" env SSM_BIN="$BIN" "$0" "$@"
 fi
 out=${1:-$(mktemp -d /tmp/ssm_demo_logger.XXXXXX)}
 mkdir -p "$out"

@@ -39,15 +39,10 @@ mkdir -p "$outdir" || die "cannot create '$outdir'"
 outdir=$(cd "$outdir" && pwd)
 bin=$(cd "$bin" 2>/dev/null && pwd) || die "binary directory '$bin' not found (build first: scripts/build.sh)"
 
-# Private network namespace: LCM multicast stays on this namespace's loopback.
+# Private network namespace (launch_scripts/in_netns.sh): LCM multicast stays on this namespace's loopback.
 if [[ "${SSM_IN_NETNS:-}" != 1 ]]; then
   [[ $(id -u) == 0 ]] || die "needs root for a private network namespace (unshare --net); run as root or inside one with SSM_IN_NETNS=1"
-  exec unshare --net -- env SSM_IN_NETNS=1 bash -c '
-    set -e
-    ip link set lo up
-    ip link set lo multicast on
-    ip route add 224.0.0.0/4 dev lo
-    exec "$@"' run_trial "$0" "$scenario" "$outdir" --tracker "$tracker" --frames "$frames" --bin "$bin" \
+  exec "$here/in_netns.sh" "$0" "$scenario" "$outdir" --tracker "$tracker" --frames "$frames" --bin "$bin" \
       ${mode:+--mode "$mode"}
 fi
 

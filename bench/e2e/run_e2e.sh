@@ -43,15 +43,10 @@ mkdir -p "$outdir" || die "cannot create '$outdir'"
 outdir=$(cd "$outdir" && pwd)
 bin=$(cd "$bin" 2>/dev/null && pwd) || die "binary directory '$bin' not found (build first)"
 
-# Private network namespace: LCM multicast stays on this namespace's loopback.
+# Private network namespace (launch_scripts/in_netns.sh): LCM multicast stays on this namespace's loopback.
 if [[ "${SSM_IN_NETNS:-}" != 1 ]]; then
   [[ $(id -u) == 0 ]] || die "needs root for a private network namespace (unshare --net), or run inside one with SSM_IN_NETNS=1"
-  exec unshare --net -- env SSM_IN_NETNS=1 bash -c '
-    set -e
-    ip link set lo up
-    ip link set lo multicast on
-    ip route add 224.0.0.0/4 dev lo
-    exec "$@"' run_e2e "$0" --seconds "$seconds" --out "$outdir" --mode "$mode" --tracker "$tracker" \
+  exec "$root/launch_scripts/in_netns.sh" "$0" --seconds "$seconds" --out "$outdir" --mode "$mode" --tracker "$tracker" \
       --frames "$frames" --bin "$bin" $([[ $rt == 1 ]] && echo --rt)
 fi
 
