@@ -28,7 +28,9 @@
 #                                  `cmd & pids+=($!)`)
 #   fail MESSAGE...                "FAIL: MESSAGE" and the last FAIL_TAIL (15)
 #                                  lines of every $work/*.err on stderr (none
-#                                  with FAIL_TAIL=0), exit 1
+#                                  with FAIL_TAIL=0; FAIL_FILES, a glob below
+#                                  $work, names other files: 'processes/*/*.log'),
+#                                  exit 1
 #   wait_for FILE PATTERN [S]      until grep finds PATTERN in FILE, at most S
 #                                  seconds (10); fail otherwise
 #   start_bg [--out] NAME CMD...   runs CMD in the background, stderr to
@@ -93,7 +95,7 @@ fail() {
   echo "FAIL: $*" >&2
   local f
   if [[ -n $work && ${FAIL_TAIL:-15} != 0 ]]; then
-    for f in "$work"/*.err; do
+    for f in "$work"/${FAIL_FILES:-*.err}; do
       [[ -f $f ]] || continue
       echo "--- $f" >&2
       tail -n "${FAIL_TAIL:-15}" "$f" >&2

@@ -24,22 +24,15 @@
 #   - no contact is ever flagged.
 # Skips (exit 0, "SKIP: ...") when a binary or python3-yaml is missing.
 set -euo pipefail
-BIN=${SSM_BIN:?set SSM_BIN to build/bin}
-SRC=${SSM_SOURCE:?set SSM_SOURCE to the source root}
+source "$(dirname "$0")/lib.sh"
 BUDGET_S=${BUDGET_S:-1.0}
-for b in ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_logtool ssm_health_wait robot_bridge_sendcmd; do
-  [[ -x $BIN/$b ]] || { echo "SKIP: $b not built"; exit 0; }
-done
-python3 -c 'import yaml' 2>/dev/null || { echo "SKIP: python3-yaml missing"; exit 0; }
-export LCM_DEFAULT_URL='udpm://239.255.76.67:7667?ttl=0'
-work=$(mktemp -d /tmp/ssm_fault_test.XXXXXX)
+need_bins skip ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_logtool ssm_health_wait robot_bridge_sendcmd
+need_python_yaml
+export LCM_DEFAULT_URL=$LOCAL_LCM_URL
+make_work ssm_fault_test
+FAIL_FILES='processes/trial/*.log' FAIL_TAIL=5   # fail shows the end of each trial process's log
 launch=("$SRC/launch_scripts/ssm_launch")
 scenario=$SRC/config/scenarios/test_fault_injection.yaml
-fail() {
-  echo "FAIL: $*" >&2
-  for f in "$work"/processes/trial/*.log; do [[ -f $f ]] && { echo "--- $f"; tail -5 "$f"; }; done >&2
-  exit 1
-}
 
 python3 - "$SRC/launch_scripts/cells/sim_trial.yaml" "$work/cell.yaml" <<'EOF'
 import sys, yaml
@@ -56,13 +49,11 @@ vars=(--set "SCENARIO=$scenario" --set "OUTDIR=$work" --set "LCM_URL=$LCM_DEFAUL
 bg=("${launch[@]}" -c "$SRC/launch_scripts/cells/sim_background.yaml" "${vars[@]}")
 L=("${launch[@]}" -c "$work/cell.yaml" "${vars[@]}")
 rogue_pid=
-cleanup() {
+cleanup_hook() {
   [[ -n $rogue_pid ]] && kill "$rogue_pid" 2>/dev/null
   "${L[@]}" stop >/dev/null 2>&1 || true
   "${bg[@]}" stop >/dev/null 2>&1 || true
-  if [[ "${KEEP:-0}" == 1 ]]; then echo "files kept in $work"; else rm -rf "$work"; fi
 }
-trap cleanup EXIT
 cd "$SRC"
 
 echo "== background"
