@@ -8,15 +8,9 @@
 # the latency holds no scanner latency (the bench scenario has latency_s 0;
 # with the reference cell's 0.2 s it would be >= 200 ms).
 set -euo pipefail
-BIN=${SSM_BIN:?set SSM_BIN to build/bin}
-SRC=${SSM_SOURCE:?set SSM_SOURCE to the source root}
-for b in ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_health_wait e2e_latency; do
-  [[ -x $BIN/$b ]] || { echo "FAIL: $b not built" >&2; exit 1; }
-done
-work=$(mktemp -d /tmp/ssm_e2e_test.XXXXXX)
-cleanup() { if [[ "${KEEP:-0}" == 1 ]]; then echo "files kept in $work"; else rm -rf "$work"; fi; }
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/lib.sh"
+need_bins fail ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_health_wait e2e_latency
+make_work ssm_e2e_test
 
 seconds=15
 "$SRC/bench/e2e/run_e2e.sh" --seconds $seconds --out "$work/out" --bin "$BIN" --frames 20 >"$work/run.log" 2>&1 ||

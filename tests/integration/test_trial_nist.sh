@@ -11,20 +11,11 @@
 # once per monitor mode and once with the pcl tracker (tests/integration/CMakeLists.txt).
 set -euo pipefail
 MODE=${1:-dynamic} TRACKER=${2:-legs}
-BIN=${SSM_BIN:?set SSM_BIN to build/bin}
-SRC=${SSM_SOURCE:?set SSM_SOURCE to the source root}
-for b in ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_report ssm_logtool; do
-  [[ -x $BIN/$b ]] || { echo "FAIL: $b not built" >&2; exit 1; }
-done
-work=$(mktemp -d /tmp/ssm_trial_nist.XXXXXX)
-cleanup() { if [[ "${KEEP:-0}" == 1 ]]; then echo "files kept in $work"; else rm -rf "$work"; fi; }
-trap cleanup EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
+source "$(dirname "$0")/lib.sh"
+need_bins fail ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_report ssm_logtool
+make_work ssm_trial_nist
 
-sed -e 's/^duration_s: .*/duration_s: 26/' -e 's/^name: .*/name: nist_dynamic_1.0_short/' \
-  -e "s|model: ../robots/rail7.yaml|model: $SRC/config/robots/rail7.yaml|" \
-  "$SRC/config/scenarios/nist_dynamic_1.0.yaml" >"$work/scenario.yaml"
-grep -q "^duration_s: 26" "$work/scenario.yaml" || fail "could not shorten the scenario"
+shorten_scenario "$SRC/config/scenarios/nist_dynamic_1.0.yaml" "$work/scenario.yaml" 26 nist_dynamic_1.0_short
 
 cd "$SRC"
 echo "== nist_dynamic_1.0 (26 s), mode $MODE, tracker $TRACKER"
