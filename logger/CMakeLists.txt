@@ -13,7 +13,7 @@ add_custom_command(
 
 # ssm_logio: reading, writing and decoding logs; for every tool that reads logs.
 add_library(ssm_logio STATIC
-  src/log_reader.cpp src/log_writer.cpp src/log_select.cpp src/channel_filter.cpp
+  src/event_format.cpp src/log_reader.cpp src/log_writer.cpp src/log_select.cpp src/channel_filter.cpp
   src/lcm_types.cpp src/log_tools.cpp src/event_queue.cpp src/lcm_url.cpp ${embedded_cpp})
 target_include_directories(ssm_logio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ssm_logio PUBLIC ssm_core PkgConfig::LCM Threads::Threads PRIVATE ssm_warnings)

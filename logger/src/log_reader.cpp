@@ -58,53 +58,28 @@ void LogReader::build_index(bool stop_at_corruption) {
   std::unordered_map<std::string_view, uint32_t> ids;
   uint64_t off = 0;
   const auto corrupt = [&](const std::string& what) {
-    std::string msg = path_.string() + ": " + what + " at byte offset " + std::to_string(off);
-    msg += off == 0 ? " (not an LCM event log)" : " (corrupt event after " + std::to_string(index_.size()) + " good events)";
+    std::string msg = event_error_message(path_.string(), off, index_.size(), what);
     if (!stop_at_corruption) throw LogError(msg);
     corruption_ = msg;
   };
   while (off < file_bytes_) {
     const uint64_t left = file_bytes_ - off;
-    const uint8_t* p = map_ + off;
-    // Check the magic on whatever part of it is present, so a short file of
-    // garbage is rejected rather than taken for a cut-off event.
-    const std::size_t have = static_cast<std::size_t>(std::min<uint64_t>(left, 4));
-    bool magic_ok = true;
-    for (std::size_t i = 0; i < have; ++i)
-      magic_ok = magic_ok && p[i] == static_cast<uint8_t>(kEventMagic >> (24 - 8 * i));
-    if (!magic_ok) {
-      corrupt("bad event magic " + hex32(static_cast<uint32_t>(be(p, static_cast<int>(have)))));
+    const ParsedEvent e = parse_event(map_ + off, static_cast<std::size_t>(left));
+    if (e.status == EventStatus::kIncomplete) { tail_bytes_ = left; return; }
+    if (!e.ok()) {
+      corrupt(event_error_text(e));
       return;
     }
-    if (left < kEventHeaderBytes) { tail_bytes_ = left; return; }
-    const auto eventnum = static_cast<int64_t>(be(p + 4, 8));
-    (void)eventnum;
-    const auto utime = static_cast<int64_t>(be(p + 12, 8));
-    const auto chan_len = static_cast<int32_t>(be(p + 20, 4));
-    const auto data_len = static_cast<int32_t>(be(p + 24, 4));
-    if (chan_len <= 0 || chan_len > kMaxChannelBytes) {
-      corrupt("impossible channel length " + std::to_string(chan_len));
-      return;
-    }
-    if (data_len < 0 || data_len > kMaxPayloadBytes) {
-      corrupt("impossible payload length " + std::to_string(data_len));
-      return;
-    }
-    const uint64_t total = kEventHeaderBytes + static_cast<uint64_t>(chan_len) + static_cast<uint64_t>(data_len);
-    if (total > left) { tail_bytes_ = left; return; }
-    const std::string_view chan(reinterpret_cast<const char*>(p + kEventHeaderBytes), static_cast<std::size_t>(chan_len));
-    if (chan.find('\0') != std::string_view::npos) {
-      corrupt("channel name contains a NUL byte");
-      return;
-    }
+    const std::string_view chan = e.channel;
+    const int64_t utime = e.utime;
     auto it = ids.find(chan);
     if (it == ids.end()) {
       channels_.emplace_back(chan);
       it = ids.emplace(chan, static_cast<uint32_t>(channels_.size() - 1)).first;
     }
     if (!index_.empty() && utime < index_.back().utime) monotonic_ = false;
-    index_.push_back({utime, off, it->second, static_cast<uint32_t>(data_len)});
-    off += total;
+    index_.push_back({utime, off, it->second, static_cast<uint32_t>(e.size)});
+    off += e.bytes;
   }
 }
 

@@ -13,13 +13,6 @@
 
 namespace ssm::tools {
 
-namespace {
-
-uint64_t be(const uint8_t* p, int n) { return logger::read_big_endian(p, n); }
-using logger::hex32;
-
-}  // namespace
-
 LogStream::LogStream(const std::filesystem::path& path, Hooks hooks, std::size_t chunk_bytes)
     : path_(path), hooks_(std::move(hooks)), chunk_bytes_(std::max<std::size_t>(chunk_bytes, 4096)) {
   fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -38,10 +31,7 @@ LogStream::~LogStream() {
 }
 
 void LogStream::corrupt(const std::string& what) const {
-  std::string msg = path_.string() + ": " + what + " at byte offset " + std::to_string(consumed_);
-  msg += consumed_ == 0 ? " (not an LCM event log)"
-                        : " (corrupt event after " + std::to_string(events_) + " good events)";
-  throw logger::LogError(msg);
+  throw logger::LogError(logger::event_error_message(path_.string(), consumed_, events_, what));
 }
 
 bool LogStream::refill(std::size_t need) {
@@ -84,44 +74,26 @@ uint32_t LogStream::channel_id(std::string_view name) {
 }
 
 bool LogStream::next(StreamEvent& ev) {
-  if (!refill(logger::kEventHeaderBytes)) {
-    // Check the magic on whatever part of it is present (as LogReader), so a
-    // short file of garbage is rejected rather than taken for a cut-off event.
-    const std::size_t have = std::min<std::size_t>(end_ - pos_, 4);
-    for (std::size_t i = 0; i < have; ++i)
-      if (chunk_[pos_ + i] != static_cast<uint8_t>(logger::kEventMagic >> (24 - 8 * i)))
-        corrupt("bad event magic " + hex32(static_cast<uint32_t>(be(chunk_.data() + pos_, static_cast<int>(have)))));
-    tail_bytes_ = end_ - pos_;
-    return false;
+  // The format rules are logger::parse_event's; this only refills the chunk
+  // until the event is whole (or the file ends: a cut-off last event).
+  logger::ParsedEvent e;
+  bool more = true;
+  while ((e = logger::parse_event(chunk_.data() + pos_, end_ - pos_)).status == logger::EventStatus::kIncomplete) {
+    if (!more) {
+      tail_bytes_ = end_ - pos_;
+      return false;
+    }
+    more = refill(e.bytes);
   }
-  const uint8_t* p = chunk_.data() + pos_;
-  const auto magic = static_cast<uint32_t>(be(p, 4));
-  if (magic != logger::kEventMagic) corrupt("bad event magic " + hex32(magic));
-  const auto utime = static_cast<int64_t>(be(p + 12, 8));
-  const auto chan_len = static_cast<int32_t>(be(p + 20, 4));
-  const auto data_len = static_cast<int32_t>(be(p + 24, 4));
-  if (chan_len <= 0 || chan_len > logger::kMaxChannelBytes)
-    corrupt("impossible channel length " + std::to_string(chan_len));
-  if (data_len < 0 || data_len > logger::kMaxPayloadBytes)
-    corrupt("impossible payload length " + std::to_string(data_len));
-  const std::size_t total =
-      logger::kEventHeaderBytes + static_cast<std::size_t>(chan_len) + static_cast<std::size_t>(data_len);
-  if (!refill(total)) {
-    tail_bytes_ = end_ - pos_;
-    return false;
-  }
-  p = chunk_.data() + pos_;   // refill may have moved the event to a new chunk
-  const std::string_view chan(reinterpret_cast<const char*>(p + logger::kEventHeaderBytes),
-                              static_cast<std::size_t>(chan_len));
-  if (chan.find('\0') != std::string_view::npos) corrupt("channel name contains a NUL byte");
-  ev.utime = utime;
-  ev.channel_id = channel_id(chan);
-  ev.channel = chan;
-  ev.data = p + logger::kEventHeaderBytes + chan.size();
-  ev.size = static_cast<std::size_t>(data_len);
+  if (!e.ok()) corrupt(logger::event_error_text(e));
+  ev.utime = e.utime;
+  ev.channel_id = channel_id(e.channel);
+  ev.channel = e.channel;
+  ev.data = e.data;
+  ev.size = e.size;
   ev.offset = consumed_;
-  pos_ += total;
-  consumed_ += total;
+  pos_ += e.bytes;
+  consumed_ += e.bytes;
   ++events_;
   return true;
 }

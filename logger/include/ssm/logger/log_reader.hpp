@@ -9,7 +9,6 @@
 // file and byte offset. The file is memory-mapped read-only.
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -17,30 +16,14 @@
 #include <string_view>
 #include <vector>
 
+#include "ssm/logger/event_format.hpp"
+
 namespace ssm::logger {
 
 class LogError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-// The on-disk event header (all integers big-endian).
-inline constexpr uint32_t kEventMagic = 0xEDA1DA01;
-inline constexpr std::size_t kEventHeaderBytes = 4 + 8 + 8 + 4 + 4;
-inline constexpr int32_t kMaxChannelBytes = 1024;         // LCM allows 63; be lenient
-inline constexpr int64_t kMaxPayloadBytes = 1LL << 30;    // larger is corruption, not data
-
-// The header's big-endian integers; a magic or length shown in an error.
-inline uint64_t read_big_endian(const uint8_t* p, int n) {
-  uint64_t v = 0;
-  for (int i = 0; i < n; ++i) v = (v << 8) | p[i];
-  return v;
-}
-inline std::string hex32(uint32_t v) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "0x%08x", v);
-  return buf;
-}
 
 struct IndexEntry {
   int64_t utime = 0;        // event timestamp (receive time), us since epoch
