@@ -6,11 +6,13 @@
 #include <cmath>
 #include <fstream>
 
-#include "json_writer.hpp"
 #include "plot.hpp"
+#include "ssm/common/json_writer.hpp"
 
 namespace ssm::tools {
 namespace {
+
+using common::JsonWriter;
 
 // Colours (BGR) shared by every plot.
 const cv::Scalar kSpeed(180, 90, 20), kDist(40, 40, 40), kPause(0, 140, 255), kContact(0, 0, 220),

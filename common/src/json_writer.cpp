@@ -1,9 +1,9 @@
-#include "json_writer.hpp"
+#include "ssm/common/json_writer.hpp"
 
 #include <cmath>
 #include <cstdio>
 
-namespace ssm::tools {
+namespace ssm::common {
 
 std::string json_escape(std::string_view s) {
   std::string o = "\"";
@@ -33,10 +33,23 @@ void JsonWriter::separate() {
     return;
   }
   if (!first_.empty()) {
-    if (!first_.back()) out_ << ",";
-    out_ << "\n" << std::string(2 * first_.size(), ' ');
+    const bool first = first_.back();
+    if (!first) out_ << ",";
+    if (layout_ == Layout::kIndented) {
+      out_ << "\n" << std::string(2 * first_.size(), ' ');
+    } else if (line_break_) {
+      out_ << "\n" << std::string(first_.size(), ' ');
+    } else if (!first) {
+      out_ << " ";
+    }
     first_.back() = false;
   }
+  line_break_ = false;
+}
+
+JsonWriter& JsonWriter::line_break() {
+  line_break_ = layout_ == Layout::kInline;
+  return *this;
 }
 
 JsonWriter& JsonWriter::begin_object() {
@@ -48,7 +61,7 @@ JsonWriter& JsonWriter::begin_object() {
 JsonWriter& JsonWriter::close(char bracket) {
   const bool empty = first_.back();
   first_.pop_back();
-  if (!empty) out_ << "\n" << std::string(2 * first_.size(), ' ');
+  if (!empty && layout_ == Layout::kIndented) out_ << "\n" << std::string(2 * first_.size(), ' ');
   out_ << bracket;
   return *this;
 }
@@ -82,7 +95,23 @@ JsonWriter& JsonWriter::value(double d) {
   }
   return *this;
 }
+JsonWriter& JsonWriter::fixed(double d, int decimals) {
+  separate();
+  if (!std::isfinite(d)) {
+    out_ << "null";
+  } else {
+    char buf[352];   // %.Nf of the largest double with N <= 17
+    std::snprintf(buf, sizeof buf, "%.*f", decimals < 0 ? 0 : (decimals > 17 ? 17 : decimals), d);
+    out_ << buf;
+  }
+  return *this;
+}
 JsonWriter& JsonWriter::value(std::int64_t i) {
+  separate();
+  out_ << i;
+  return *this;
+}
+JsonWriter& JsonWriter::value(std::uint64_t i) {
   separate();
   out_ << i;
   return *this;
@@ -98,4 +127,4 @@ JsonWriter& JsonWriter::null() {
   return *this;
 }
 
-}  // namespace ssm::tools
+}  // namespace ssm::common
