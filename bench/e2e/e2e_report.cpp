@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "ssm/common/json_writer.hpp"
+
 namespace ssm::bench {
 
 namespace {
@@ -52,20 +54,15 @@ void section(std::ostream& out, const std::string& title, const std::string& out
       << "; TRACKS logged after the monitor had decided on it: " << st.logger_late << '\n';
 }
 
-void json_stats(std::ostream& out, const Stats& s) {
-  char b[256];
-  std::snprintf(b, sizeof b,
-                "{\"n\": %d, \"p50_us\": %lld, \"p90_us\": %lld, \"p99_us\": %lld, \"max_us\": %lld, "
-                "\"min_us\": %lld, \"mean_us\": %.1f}",
-                s.n, static_cast<long long>(s.p50_us), static_cast<long long>(s.p90_us),
-                static_cast<long long>(s.p99_us), static_cast<long long>(s.max_us), static_cast<long long>(s.min_us),
-                s.mean_us);
-  out << b;
+void json_stats(common::JsonWriter& j, const Stats& s) {
+  j.begin_object().key("n").value(s.n).key("p50_us").value(s.p50_us).key("p90_us").value(s.p90_us);
+  j.key("p99_us").value(s.p99_us).key("max_us").value(s.max_us).key("min_us").value(s.min_us);
+  j.key("mean_us").fixed(s.mean_us, 1).end_object();
 }
 
-void json_section(std::ostream& out, const std::vector<LatencySample>& samples, std::int64_t target_us) {
+void json_section(common::JsonWriter& j, const std::vector<LatencySample>& samples, std::int64_t target_us) {
   const StageStats st = stage_stats(samples);
-  out << "{\"n\": " << samples.size() << ", \"stages\": {";
+  j.begin_object().key("n").value(std::uint64_t{samples.size()}).key("stages").begin_object();
   const std::pair<const char*, const Stats*> stages[] = {{"total", &st.total},
                                                          {"driver", &st.driver},
                                                          {"tracker", &st.tracker},
@@ -76,36 +73,20 @@ void json_section(std::ostream& out, const std::vector<LatencySample>& samples, 
                                                          {"to_decision", &st.to_decision},
                                                          {"total_complete_frames", &st.total_complete},
                                                          {"total_no_stall", &st.total_no_stall}};
-  bool first = true;
   for (const auto& [name, s] : stages) {
-    out << (first ? "" : ", ") << '"' << name << "\": ";
-    json_stats(out, *s);
-    first = false;
+    j.key(name);
+    json_stats(j, *s);
   }
-  char b[160];
-  std::snprintf(b, sizeof b, "}, \"share\": {\"driver\": %.4f, \"tracker\": %.4f, \"monitor\": %.4f}", st.driver_share,
-                st.tracker_share, st.monitor_share);
-  out << b << ", \"incomplete\": " << st.incomplete << ", \"stalled\": " << st.stalled
-      << ", \"logger_late\": " << st.logger_late
-      << ", \"p99_meets_target\": " << (samples.empty() ? "null" : (st.total.p99_us <= target_us ? "true" : "false"))
-      << '}';
-}
-
-std::string json_string(const std::string& s) {
-  std::string r = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      r += '\\';
-      r += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      r += b;
-    } else {
-      r += c;
-    }
-  }
-  return r + '"';
+  j.end_object();
+  j.key("share").begin_object().key("driver").fixed(st.driver_share, 4);
+  j.key("tracker").fixed(st.tracker_share, 4).key("monitor").fixed(st.monitor_share, 4).end_object();
+  j.key("incomplete").value(st.incomplete).key("stalled").value(st.stalled).key("logger_late").value(st.logger_late);
+  j.key("p99_meets_target");
+  if (samples.empty())
+    j.null();
+  else
+    j.value(st.total.p99_us <= target_us);
+  j.end_object();
 }
 
 }  // namespace
@@ -144,23 +125,29 @@ void write_table(std::ostream& out, const ReportInfo& info, const Analysis& a) {
 
 void write_json(std::ostream& out, const ReportInfo& info, const Analysis& a) {
   const Counts& c = a.counts;
-  char b[64];
-  std::snprintf(b, sizeof b, "%.3f", info.duration_s);
-  out << "{\"log\": " << json_string(info.log_path) << ", \"duration_s\": " << b << ", \"events\": " << info.events
-      << ", \"decode_errors\": " << info.decode_errors << ", \"target_p99_us\": " << info.target_p99_us
-      << ",\n \"counts\": {\"commands\": " << c.commands << ", \"other_senders\": " << c.other_senders
-      << ", \"changes\": " << c.changes << ", \"from_scan\": " << c.from_scan
-      << ", \"not_from_scan\": " << c.not_from_scan << ", \"no_status\": " << c.no_status
-      << ", \"unmatched\": " << c.unmatched << ", \"frames\": " << c.frames
-      << ", \"frames_decided\": " << c.frames_decided << ", \"scanners\": " << c.scanners
-      << ", \"warmup_s\": " << info.warmup_s << ", \"warmup_decisions\": " << c.warmup_decisions
-      << ", \"warmup_commands\": " << c.warmup_commands
-      << ", \"stalls\": " << (info.stall_probe ? std::to_string(info.stalls) : "null")
-      << ", \"stall_max_us\": " << info.stall_max_us << "},\n \"commands\": ";
-  json_section(out, a.commands, info.target_p99_us);
-  out << ",\n \"decisions\": ";
-  json_section(out, a.decisions, info.target_p99_us);
-  out << "}\n";
+  // Compact: the header, the counts and each section on a line of its own.
+  common::JsonWriter j(common::JsonWriter::Layout::kInline);
+  j.begin_object().key("log").value(info.log_path).key("duration_s").fixed(info.duration_s, 3);
+  j.key("events").value(info.events).key("decode_errors").value(info.decode_errors);
+  j.key("target_p99_us").value(info.target_p99_us);
+  j.line_break().key("counts").begin_object();
+  j.key("commands").value(c.commands).key("other_senders").value(c.other_senders).key("changes").value(c.changes);
+  j.key("from_scan").value(c.from_scan).key("not_from_scan").value(c.not_from_scan);
+  j.key("no_status").value(c.no_status).key("unmatched").value(c.unmatched).key("frames").value(c.frames);
+  j.key("frames_decided").value(c.frames_decided).key("scanners").value(c.scanners);
+  j.key("warmup_s").value(info.warmup_s).key("warmup_decisions").value(c.warmup_decisions);
+  j.key("warmup_commands").value(c.warmup_commands).key("stalls");
+  if (info.stall_probe)
+    j.value(info.stalls);
+  else
+    j.null();
+  j.key("stall_max_us").value(info.stall_max_us).end_object();
+  j.line_break().key("commands");
+  json_section(j, a.commands, info.target_p99_us);
+  j.line_break().key("decisions");
+  json_section(j, a.decisions, info.target_p99_us);
+  j.end_object();
+  out << j.str() << '\n';
 }
 
 void write_csv(std::ostream& out, const Analysis& a) {

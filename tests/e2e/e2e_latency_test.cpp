@@ -9,11 +9,13 @@
 #include <fstream>
 #include <lcm/lcm-cpp.hpp>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "e2e_analysis.hpp"
 #include "e2e_log.hpp"
+#include "e2e_report.hpp"
 #include "ssm/laser_scan_t.hpp"
 #include "ssm/ssm_command_t.hpp"
 #include "ssm/ssm_status_t.hpp"
@@ -307,6 +309,81 @@ TEST(E2eStats, NearestRankPercentiles) {
   const Stats none = stats_of({});
   EXPECT_EQ(none.n, 0);
   EXPECT_EQ(none.p99_us, 0);
+}
+
+}  // namespace
+}  // namespace ssm::bench
+
+// The JSON summary's exact layout (scripts and the README's tables read it):
+// one sample of known stages -> every statistic is that value; no decisions -> zeros.
+namespace ssm::bench {
+namespace {
+
+std::string one_value_stats(int n, long long v) {
+  return "{\"n\": " + std::to_string(n) + ", \"p50_us\": " + std::to_string(v) + ", \"p90_us\": " + std::to_string(v) +
+         ", \"p99_us\": " + std::to_string(v) + ", \"max_us\": " + std::to_string(v) +
+         ", \"min_us\": " + std::to_string(v) + ", \"mean_us\": " + std::to_string(v) + ".0}";
+}
+
+TEST(E2eReport, JsonLayout) {
+  ReportInfo info;
+  info.log_path = "runs/a \"b\".lcm";
+  info.duration_s = 61.2024;
+  info.events = 40177;
+  info.decode_errors = 1;
+  info.target_p99_us = 2000;
+  info.warmup_s = 2.5;
+  info.stall_probe = true;
+  info.stalls = 3;
+  info.stall_max_us = 4500;
+  Analysis a;
+  a.counts.commands = 9;
+  a.counts.other_senders = 2;
+  a.counts.changes = 4;
+  a.counts.from_scan = 1;
+  a.counts.not_from_scan = 3;
+  a.counts.frames = 50;
+  a.counts.frames_decided = 48;
+  a.counts.scanners = 2;
+  a.counts.warmup_decisions = 6;
+  LatencySample s;
+  s.total_us = 1500;   // = driver 300 + tracker 600 + monitor 600: shares 0.2, 0.4, 0.4
+  s.driver_us = 300;
+  s.tracker_us = 600;
+  s.monitor_us = 600;
+  s.from_oldest_us = 1700;
+  s.tracker_cpu_us = 400;
+  s.monitor_wait_us = 100;
+  s.to_decision_us = 1450;
+  s.complete = true;
+  a.commands.push_back(s);
+  std::ostringstream out;
+  write_json(out, info, a);
+  std::string cmd = "{\"n\": 1, \"stages\": {\"total\": " + one_value_stats(1, 1500) +
+                    ", \"driver\": " + one_value_stats(1, 300) + ", \"tracker\": " + one_value_stats(1, 600) +
+                    ", \"monitor\": " + one_value_stats(1, 600) + ", \"tracker_cpu\": " + one_value_stats(1, 400) +
+                    ", \"monitor_wait\": " + one_value_stats(1, 100) +
+                    ", \"from_oldest_scan\": " + one_value_stats(1, 1700) +
+                    ", \"to_decision\": " + one_value_stats(1, 1450) +
+                    ", \"total_complete_frames\": " + one_value_stats(1, 1500) +
+                    ", \"total_no_stall\": " + one_value_stats(1, 1500) +
+                    "}, \"share\": {\"driver\": 0.2000, \"tracker\": 0.4000, \"monitor\": 0.4000}, \"incomplete\": 0, "
+                    "\"stalled\": 0, \"logger_late\": 0, \"p99_meets_target\": true}";
+  std::string dec = "{\"n\": 0, \"stages\": {";
+  for (const char* name : {"total", "driver", "tracker", "monitor", "tracker_cpu", "monitor_wait", "from_oldest_scan",
+                           "to_decision", "total_complete_frames", "total_no_stall"})
+    dec += std::string(dec.back() == '{' ? "" : ", ") + "\"" + name + "\": " + one_value_stats(0, 0);
+  dec += "}, \"share\": {\"driver\": 0.0000, \"tracker\": 0.0000, \"monitor\": 0.0000}, \"incomplete\": 0, "
+         "\"stalled\": 0, \"logger_late\": 0, \"p99_meets_target\": null}";
+  EXPECT_EQ(out.str(),
+            "{\"log\": \"runs/a \\\"b\\\".lcm\", \"duration_s\": 61.202, \"events\": 40177, \"decode_errors\": 1, "
+            "\"target_p99_us\": 2000,\n"
+            " \"counts\": {\"commands\": 9, \"other_senders\": 2, \"changes\": 4, \"from_scan\": 1, "
+            "\"not_from_scan\": 3, \"no_status\": 0, \"unmatched\": 0, \"frames\": 50, \"frames_decided\": 48, "
+            "\"scanners\": 2, \"warmup_s\": 2.5, \"warmup_decisions\": 6, \"warmup_commands\": 0, \"stalls\": 3, "
+            "\"stall_max_us\": 4500},\n"
+            " \"commands\": " + cmd + ",\n"
+            " \"decisions\": " + dec + "}\n");
 }
 
 }  // namespace
