@@ -5,10 +5,10 @@
 // before the first one can be used; on the 2-core
 // VM of this project mapping pages is expensive (a 38 MB trial log: 26-40 ms
 // to touch its mapping, 5-9 ms to read() it through a 256 KB buffer), and
-// re-tracking needs no random access. Same format checks and error wording
-// as LogReader (bad magic, impossible lengths, NUL in a channel name throw
-// logger::LogError naming the file and byte offset; a cut-off last event is
-// ignored and counted in tail_bytes()).
+// re-tracking needs no random access. The format checks and error wording
+// are logger::parse_event's, shared with LogReader (bad magic, impossible
+// lengths, NUL in a channel name throw logger::LogError naming the file and
+// byte offset; a cut-off last event is ignored and counted in tail_bytes()).
 //
 // Chunks: the bytes of an event stay valid until the chunk holding them is
 // handed to `on_chunk_done` (called from next() once every event of the
