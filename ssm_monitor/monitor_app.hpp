@@ -64,7 +64,7 @@ class MonitorApp {
   std::optional<core::RobotInput> robot_;
   std::optional<core::OcclusionInput> occlusion_;
 
-  core::ReleaseState state_;
+  core::MonitorState state_;
   core::Decision decision_;
   std::string last_reason_logged_;
   TimeUs last_decision_us_ = 0;

@@ -88,11 +88,11 @@ Inputs make_inputs(int humans, double near_m = 1.5) {
 void run(benchmark::State& state, const MonitorConfig& cfg, double near_m = 1.5) {
   const Inputs in = make_inputs(static_cast<int>(state.range(0)), near_m);
   const MonitorInputs mi{&in.tracks, &in.robot, &in.occlusion};
-  ReleaseState rs;
-  rs.in_force = {CommandOp::kResume, 0.0};
+  MonitorState rs;
+  rs.release.in_force = {CommandOp::kResume, 0.0};
   Decision out;
   for (auto _ : state) {
-    ReleaseState next = decide(cfg, mi, kNow, rs, out);
+    MonitorState next = decide(cfg, mi, kNow, rs, out);
     benchmark::DoNotOptimize(next);
     benchmark::DoNotOptimize(out.command);
   }

@@ -62,8 +62,8 @@ class Evaluator {
 
 }  // namespace
 
-ReleaseState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs now_us,
-                    const ReleaseState& prev, Decision& out) {
+MonitorState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs now_us,
+                    const MonitorState& prev, Decision& out) {
   out.pairs.clear();
   out.reason.clear();
   out.robot_circle.clear();
@@ -80,8 +80,9 @@ ReleaseState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs no
     out.failsafe = true;
     out.target = out.command = {CommandOp::kStop, 0.0};
     out.reason = "stop: " + *why;
-    ReleaseState next = apply_release_hold(prev, out.target, now_us, s_to_us(cfg.hold_time_s)).next;
-    next.tracker_degraded = in.tracks && in.tracks->status == TrackerStatus::kDegraded;
+    MonitorState next;
+    next.release = apply_release_hold(prev.release, out.target, now_us, s_to_us(cfg.hold_time_s)).next;
+    next.tracker_was_degraded = in.tracks && in.tracks->status == TrackerStatus::kDegraded;
     return next;
   }
 
@@ -90,10 +91,11 @@ ReleaseState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs no
   const bool degraded = tracks.status == TrackerStatus::kDegraded;
   const double extra = degraded ? cfg.degraded_extra_margin_m : 0.0;
   const double v_full = robot.commanded_speed_m_s;
-  const double prev_allowed = allowed_speed(prev.in_force);
+  const double prev_allowed = allowed_speed(prev.release.in_force);
   const Evaluator ev(cfg, prev_allowed);
-  const SpeedChange run_change = prev.in_force.op == CommandOp::kResume ? SpeedChange::kSame
-                                                                         : SpeedChange::kRelease;
+  const SpeedChange run_change = prev.release.in_force.op == CommandOp::kResume
+                                     ? SpeedChange::kSame
+                                     : SpeedChange::kRelease;
   const double run_h = ev.hysteresis(run_change);
 
   // Pairs: every track and every relevant occluded region against every circle.
@@ -173,7 +175,7 @@ ReleaseState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs no
   const std::string why_cap = di_capped ? "danger index" : "tracker degraded";
 
   // Candidates from least to most restrictive.
-  if (degraded && !prev.tracker_degraded) {
+  if (degraded && !prev.tracker_was_degraded) {
     // A scanner was just lost: whoever it alone saw may be anywhere in its old
     // view. Stop now; the degraded release (extra margin, cap) waits for the hold.
     out.target = {CommandOp::kStop, 0.0};
@@ -225,8 +227,7 @@ ReleaseState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs no
     }
   }
 
-  ReleaseResult rr = apply_release_hold(prev, out.target, now_us, s_to_us(cfg.hold_time_s));
-  rr.next.tracker_degraded = degraded;
+  const ReleaseResult rr = apply_release_hold(prev.release, out.target, now_us, s_to_us(cfg.hold_time_s));
   out.command = rr.next.in_force;
   out.holding = rr.holding;
   out.hold_remaining_s = rr.hold_remaining_s;
@@ -241,7 +242,7 @@ ReleaseState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs no
                       : std::string("released after the hold to the lowest target during it; now: ")) +
                  out.reason;
   }
-  return rr.next;
+  return {rr.next, degraded};
 }
 
 }  // namespace ssm::core

@@ -13,7 +13,7 @@ using testing::person;
 TEST(MonitorDecision, StopsAtStartUpUntilEveryInputArrived) {
   const auto cfg = testing::worked_example_config();
   Decision d;
-  ReleaseState s;
+  MonitorState s;
   s = decide(cfg, {}, kT0, s, d);
   EXPECT_EQ(d.command.op, CommandOp::kStop);
   EXPECT_TRUE(d.failsafe);
@@ -180,31 +180,85 @@ TEST(MonitorDecision, DynamicModeResumesAtTheProgrammedSpeedNotZero) {
   EXPECT_EQ(d.target.op, CommandOp::kResume);
 }
 
-TEST(MonitorDecision, DegradedTrackerAddsMarginAndCaps) {
+namespace {
+// RUN reached, then one person 5 m away and the tracker DEGRADED (right silent).
+Harness running_then_degraded() {
   Harness h;
   h.run_clear();
   h.tracks.status = TrackerStatus::kDegraded;
   h.tracks.status_text = "right silent";
   h.tracks.tracks = {person(1, 5.0)};
+  return h;
+}
+}  // namespace
+
+TEST(MonitorDecision, DegradedTrackerAddsMarginAndCaps) {
+  Harness h = running_then_degraded();
+  EXPECT_FALSE(h.state.tracker_was_degraded);
   // Losing a scanner stops at once, whatever the margins ...
   auto d = h.step(h.now + 50'000);
   EXPECT_EQ(d.command.op, CommandOp::kStop);
   EXPECT_EQ(d.reason, "stop: tracker degraded (right silent), release after the hold");
+  EXPECT_TRUE(h.state.tracker_was_degraded);
+  EXPECT_EQ(h.state.release.in_force.op, CommandOp::kStop);
+  EXPECT_FALSE(h.state.release.pending);
   // ... and the degraded release (SLOW at the cap) waits for the hold time (1 s)
   // from the first decision that wants it.
   d = h.step(h.now + 50'000);
   EXPECT_EQ(d.command.op, CommandOp::kStop);
   EXPECT_TRUE(d.holding);
   EXPECT_EQ(d.target.op, CommandOp::kSlow);
+  EXPECT_TRUE(h.state.release.pending);
+  EXPECT_EQ(h.state.release.pending_since_us, h.now);
   d = h.step(h.now + 950'000);
   EXPECT_EQ(d.command.op, CommandOp::kStop);
   d = h.step(h.now + 50'000);
   EXPECT_EQ(d.command.op, CommandOp::kSlow);
   EXPECT_DOUBLE_EQ(d.command.limit_m_s, 0.25);
+  EXPECT_EQ(h.state.release.in_force, d.command);
+  EXPECT_TRUE(h.state.tracker_was_degraded);
   EXPECT_NEAR(d.pairs[0].terms.separation_m, 2.15 + 0.3, 1e-9);
   EXPECT_NE(d.reason.find("degraded"), std::string::npos);
   h.cfg.degraded_max_speed_m_s = 0.0;
   EXPECT_EQ(h.step(h.now + 50'000).command.op, CommandOp::kStop);
+}
+
+// The stop on losing a scanner is once per loss: after the tracker recovered,
+// losing one again stops again.
+TEST(MonitorDecision, DegradedAgainAfterRecoveryStopsAgain) {
+  Harness h = running_then_degraded();
+  EXPECT_EQ(h.step(h.now + 50'000).reason, "stop: tracker degraded (right silent), release after the hold");
+  h.tracks.status = TrackerStatus::kOk;
+  auto d = h.step(h.now + 50'000);
+  EXPECT_FALSE(h.state.tracker_was_degraded);
+  EXPECT_EQ(d.target.op, CommandOp::kResume);
+  EXPECT_EQ(d.command.op, CommandOp::kStop);
+  EXPECT_TRUE(d.holding);
+  h.tracks.status = TrackerStatus::kDegraded;
+  d = h.step(h.now + 50'000);
+  EXPECT_EQ(d.command.op, CommandOp::kStop);
+  EXPECT_FALSE(d.holding);
+  EXPECT_EQ(d.reason, "stop: tracker degraded (right silent), release after the hold");
+  EXPECT_TRUE(h.state.tracker_was_degraded);
+}
+
+// A fail-safe stop also records that the tracker was DEGRADED: the next
+// decision with good inputs goes straight to the held degraded release.
+TEST(MonitorDecision, FailsafeStopRemembersTheDegradedTracker) {
+  Harness h = running_then_degraded();
+  const auto circles = h.robot.circles;
+  h.robot.circles.clear();
+  auto d = h.step(h.now + 50'000);
+  EXPECT_TRUE(d.failsafe);
+  EXPECT_EQ(d.command.op, CommandOp::kStop);
+  EXPECT_TRUE(h.state.tracker_was_degraded);
+  h.robot.circles = circles;
+  d = h.step(h.now + 50'000);
+  EXPECT_FALSE(d.failsafe);
+  EXPECT_EQ(d.target.op, CommandOp::kSlow);
+  EXPECT_DOUBLE_EQ(d.target.limit_m_s, 0.25);
+  EXPECT_TRUE(d.holding);
+  EXPECT_EQ(d.command.op, CommandOp::kStop);
 }
 
 TEST(MonitorDecision, OcclusionPolicies) {

@@ -58,7 +58,7 @@ struct Harness {
   TracksInput tracks;
   RobotInput robot = robot_at_origin(kT0);
   OcclusionInput occlusion;
-  ReleaseState state;
+  MonitorState state;
   Decision out;
   TimeUs now = kT0;
 

@@ -61,8 +61,16 @@ struct Decision {
   std::vector<PairReport> pairs;
 };
 
+// What the monitor carries from one decision to the next.
+struct MonitorState {
+  ReleaseState release;  // the command in force and any pending release (starts as STOP)
+  // The tracker was DEGRADED at the last decision: the first decision that
+  // sees it DEGRADED stops, the degraded release follows after the hold.
+  bool tracker_was_degraded = false;
+};
+
 // `out` is overwritten (its buffers reused); returns the next state.
-ReleaseState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs now_us,
-                    const ReleaseState& prev, Decision& out);
+MonitorState decide(const MonitorConfig& cfg, const MonitorInputs& in, TimeUs now_us,
+                    const MonitorState& prev, Decision& out);
 
 }  // namespace ssm::core

@@ -35,9 +35,6 @@ struct ReleaseState {
   bool pending = false;        // a release is waiting for the hold time
   TimeUs pending_since_us = 0;
   SpeedDecision pending_target;  // the most restrictive target seen while pending
-  // Carried for the monitor's decide(): the tracker was DEGRADED at the last
-  // decision, so that losing a scanner stops once before the degraded release.
-  bool tracker_degraded = false;
 };
 
 struct ReleaseResult {
