@@ -1,7 +1,7 @@
 # tracker: scans -> TRACKS / OCCLUSION (SPEC section 5). The library holds
 # everything but main() so that tests and ssm_retrack reuse the same engine.
 add_library(ssm_tracker_lib STATIC
-  tracker_config.cpp lcm_convert.cpp tracker_engine.cpp implementations.cpp
+  tracker_config.cpp lcm_convert.cpp frame_timer.cpp tracker_engine.cpp implementations.cpp
   tracker_app.cpp background_recording.cpp)
 target_include_directories(ssm_tracker_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ssm_tracker_lib PUBLIC ssm_common ssm_core ssm_lcmtypes PkgConfig::LCM

@@ -3,10 +3,10 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <ctime>
 #include <cmath>
 #include <sstream>
 
+#include "frame_timer.hpp"
 #include "lcm_convert.hpp"
 
 namespace ssm::tracker {
@@ -25,14 +25,6 @@ std::string seconds(double s) {
   o.precision(2);
   o << std::fixed << s << " s";
   return o.str();
-}
-
-// CPU time of the calling thread (track_list_t.processing_time_us is CPU time:
-// comparable between implementations on a shared machine, unlike wall time).
-std::int64_t thread_cpu_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000 + ts.tv_nsec / 1000;
 }
 
 }  // namespace
@@ -147,7 +139,7 @@ void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, Engin
     return;
   }
   last_frame_stamp_us_ = frame.stamp_us;
-  const std::int64_t t0 = measure_processing_time_ ? thread_cpu_us() : 0;
+  const FrameTimer timer(measure_processing_time_);
   pipeline_.process_tracks(frame);
 
   ssm::track_list_t m{};
@@ -170,7 +162,7 @@ void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, Engin
   degraded_text_ = missing;
   m.status = degraded_ ? ssm::track_list_t::STATUS_DEGRADED : ssm::track_list_t::STATUS_OK;
   m.status_text = degraded_ ? "degraded: " + missing : "ok";
-  m.processing_time_us = measure_processing_time_ ? thread_cpu_us() - t0 : 0;
+  m.processing_time_us = timer.elapsed_us();
   last_processing_us_ = static_cast<double>(m.processing_time_us);
   count("frames");
   if (degraded_) count("frames_degraded");
@@ -190,7 +182,7 @@ void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, Engin
   }
   if (!tracks_sink_ && measure_processing_time_) {
     // Offline the TRACKS are not out yet: their time covers the whole frame.
-    out.tracks.back().processing_time_us = thread_cpu_us() - t0;
+    out.tracks.back().processing_time_us = timer.elapsed_us();
     last_processing_us_ = static_cast<double>(out.tracks.back().processing_time_us);
   }
 }
