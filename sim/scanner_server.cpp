@@ -67,7 +67,6 @@ std::string ScannerServer::make_telegram(double t_s, const core::Scene& scene) {
 }
 
 void ScannerServer::update(double t_s, const std::function<core::Scene(double)>& scene_at) {
-  send_due(t_s);   // first: a due telegram must not wait for the next ray cast
   while (next_scan_s_ <= t_s + kMeasureAheadS) {
     pending_.push_back({next_scan_s_ + cfg_.latency_s, make_telegram(next_scan_s_, scene_at(next_scan_s_))});
     ++stats_.scans_measured;

@@ -43,10 +43,11 @@ class ScannerServer {
 
   static constexpr double kMeasureAheadS = 0.005;
 
-  // Sends every telegram whose send time has come, then measures every scan
-  // due by t_s + kMeasureAheadS (scene_at(t) gives the world at time t).
+  // Measures every scan due by t_s + kMeasureAheadS (scene_at(t) gives the
+  // world at time t), then sends every telegram whose send time has come.
   void update(double t_s, const std::function<core::Scene(double)>& scene_at);
-  // Sends every telegram whose send time has come (update does this too).
+  // Sends every telegram whose send time has come. The sim calls it first
+  // after waking, so that a due telegram never waits for a ray cast.
   void send_due(double t_s);
   // Accepts connections and reads requests; call when poll() wakes up.
   void service();

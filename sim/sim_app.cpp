@@ -101,7 +101,7 @@ bool SimApp::run_once() {
 
   t = elapsed_s();
   apply_faults(t);
-  for (auto& s : scanners_) s->send_due(t);   // first: telegrams leave on time
+  for (auto& s : scanners_) s->send_due(t);   // first: telegrams leave on time (update ray-casts)
   for (auto& s : scanners_) s->service();
   robot_->service(t);
   robot_->update(t);

@@ -1,11 +1,11 @@
 #include "ssm/core/monitor_config.hpp"
 
-#include "ssm/core/occlusion_policy.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <sstream>
+
+#include "ssm/core/occlusion_policy.hpp"
 
 namespace ssm::core {
 
