@@ -5,6 +5,7 @@
 
 #include "ssm/common/clock.hpp"
 #include "ssm/common/process.hpp"
+#include "ssm/common/process_memory.hpp"
 #include "ssm/logger/lcm_url.hpp"
 #include "ssm/logger/recorder.hpp"
 
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
   common::add_common_options(app, common_opts);
   CLI11_PARSE(app, argc, argv);
   common::setup_logging("ssm_logger", common_opts.log_level);
+  common::prepare_process_memory_logged("ssm_logger");
   opts.output = output;
   opts.split_bytes = static_cast<uint64_t>(split_mb * 1e6);
   opts.queue_bytes = queue_mb << 20;

@@ -4,6 +4,7 @@
 
 #include "robot_bridge/bridge_app.hpp"
 #include "ssm/common/process.hpp"
+#include "ssm/common/process_memory.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"robot_bridge: connects to the robot controller (robot_bridge/PROTOCOL.md), publishes\n"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   ssm::common::add_common_options(app, opts);
   CLI11_PARSE(app, argc, argv);
   ssm::common::setup_logging("robot_bridge", opts.log_level);
+  ssm::common::prepare_process_memory_logged("robot_bridge");
 
   ssm::robot_bridge::BridgeConfig config;
   try {

@@ -5,6 +5,7 @@
 
 #include "driver_app.hpp"
 #include "ssm/common/process.hpp"
+#include "ssm/common/process_memory.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"scanner_driver: streams scans from a SICK CoLa-A (ASCII) scanner over TCP and publishes them as "
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   ssm::common::setup_logging("scanner_driver", common.log_level);
+  ssm::common::prepare_process_memory_logged("scanner_driver");
   ssm::common::install_signal_handlers();
 
   lcm::LCM lcm(ssm::common::resolve_lcm_url(common.lcm_url));

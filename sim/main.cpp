@@ -4,6 +4,7 @@
 
 #include "sim_app.hpp"
 #include "ssm/common/process.hpp"
+#include "ssm/common/process_memory.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"ssm_sim: simulated SSM cell (SICK CoLa-A scanners, robot controller, GROUND_TRUTH)"};
@@ -18,9 +19,18 @@ int main(int argc, char** argv) {
   app.add_option("--scanner-drift-ppm", opts.scanner_drift_ppm,
                  "scanner device clocks run this much fast (+) or slow (-), ppm")
       ->capture_default_str();
+  int send_spin_us = 0;
+  app.add_option("--send-spin-us", send_spin_us,
+                 "wait the last N us before each telegram by polling the clock, not sleeping: telegrams "
+                 "leave on time like a device's (a timer wake-up is 0.1-0.5 ms late on a VM); costs that "
+                 "CPU time per telegram")
+      ->check(CLI::Range(0, 5000))
+      ->capture_default_str();
   ssm::common::add_common_options(app, common);
   CLI11_PARSE(app, argc, argv);
+  opts.send_spin_s = send_spin_us * 1e-6;
   ssm::common::setup_logging("ssm_sim", common.log_level);
+  ssm::common::prepare_process_memory_logged("ssm_sim");
   ssm::common::install_signal_handlers();
 
   ssm::core::Scenario scenario;

@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <utility>
 
 namespace ssm::sim {
 
@@ -77,6 +79,7 @@ void ScannerServer::update(double t_s, const std::function<core::Scene(double)>&
 
 void ScannerServer::send_due(double t_s) {
   while (!pending_.empty() && pending_.front().send_s <= t_s) {
+    send_late_max_s_ = std::max(send_late_max_s_, t_s - pending_.front().send_s);
     for (auto& c : clients_)   // none while unplugged: the telegram is lost
       if (c.streaming) {
         c.peer->send(pending_.front().bytes);
@@ -145,6 +148,12 @@ void ScannerServer::add_poll_fds(std::vector<pollfd>& fds) const {
     if (c.peer->open())
       fds.push_back({c.peer->fd(), static_cast<short>(POLLIN | (c.peer->wants_write() ? POLLOUT : 0)), 0});
 }
+
+double ScannerServer::next_send_s() const {
+  return pending_.empty() ? std::numeric_limits<double>::infinity() : pending_.front().send_s;
+}
+
+double ScannerServer::take_send_late_max_s() { return std::exchange(send_late_max_s_, 0.0); }
 
 double ScannerServer::next_event_s() const {
   double next = next_scan_s_ - kMeasureAheadS;

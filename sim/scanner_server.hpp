@@ -53,6 +53,12 @@ class ScannerServer {
   void service();
   void add_poll_fds(std::vector<pollfd>& fds) const;
   double next_event_s() const;
+  // Send time of the next telegram waiting to leave; +inf when none.
+  double next_send_s() const;
+  // Largest lateness of a sent telegram (sent time - due time) since the last
+  // call, s: the simulated device's own jitter, which bench/e2e counts as
+  // driver latency.
+  double take_send_late_max_s();
   // A pulled cable: the port closes (clients dropped, connections refused) and
   // telegrams are lost; plugging back in listens again. The device keeps
   // measuring (its counter and clock run on).
@@ -89,6 +95,7 @@ class ScannerServer {
   std::deque<Pending> pending_;
   std::vector<Client> clients_;
   ScannerStats stats_;
+  double send_late_max_s_ = 0.0;
 };
 
 }  // namespace ssm::sim

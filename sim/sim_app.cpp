@@ -5,9 +5,12 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "lcm_convert.hpp"
+#include "wake_plan.hpp"
 
 namespace ssm::sim {
 
@@ -72,32 +75,49 @@ void SimApp::publish_health(core::TimeUs now_us) {
   health_.set("scanner_clients", static_cast<double>(clients));
   health_.set("scanner_clients_dropped", static_cast<double>(dropped));
   health_.set("scanners_unplugged", static_cast<double>(unplugged));
+  for (auto& s : scanners_) late_max_s_ = std::max(late_max_s_, s->take_send_late_max_s());
+  health_.set("telegram_late_max_ms", late_max_s_ * 1e3);
   health_.set("robot_connected", robot_->connected() ? 1.0 : 0.0);
   health_.set("robot_line_errors", static_cast<double>(robot_->stats().line_errors));
   health_.set("robot_watchdog_stops", static_cast<double>(robot_->stats().watchdog_stops));
   health_.set("truth_published", static_cast<double>(truth_published_));
-  health_.maybe_publish(now_us);
+  if (health_.maybe_publish(now_us)) late_max_s_ = 0.0;   // the max over each HEALTH period
 }
 
 void SimApp::apply_faults(double t_s) {
   for (auto& s : scanners_) s->set_plugged_in(!core::scanner_unplugged_at(scenario_.faults, s->config().id, t_s));
 }
 
+void SimApp::spin_until(double t_s) const {
+  // Bounded by the spin time on the steady clock too, whatever clock_ does
+  // (a stepped wall clock, a test's manual clock).
+  const auto give_up = std::chrono::steady_clock::now() +
+                       std::chrono::duration<double>(options_.send_spin_s);
+  while (elapsed_s() < t_s && std::chrono::steady_clock::now() < give_up) {
+  }
+}
+
 bool SimApp::run_once() {
   double t = elapsed_s();
   if (t >= scenario_.duration_s) return false;
   double next = std::min(next_truth_s_, robot_->next_event_s());
-  for (const auto& s : scanners_) next = std::min(next, s->next_event_s());
+  double next_send = std::numeric_limits<double>::infinity();
+  for (const auto& s : scanners_) {
+    next = std::min(next, s->next_event_s());
+    next_send = std::min(next_send, s->next_send_s());
+  }
+  const WakePlan plan = plan_wake(next, next_send, options_.send_spin_s);
   std::vector<pollfd> fds;
   for (const auto& s : scanners_) s->add_poll_fds(fds);
   robot_->add_poll_fds(fds);
-  const double wait_s = std::clamp(next - t, 0.0, 0.05);
+  const double wait_s = std::clamp(plan.sleep_until_s - t, 0.0, 0.05);
   // Sleep to the microsecond (ppoll, not poll's whole milliseconds): a scanner's
   // telegram leaves at its scan instant, not up to 1 ms after it, which would
   // show as driver latency in bench/e2e. Rounded up: wake at or after the event.
   const auto wait_us = static_cast<long>(std::ceil(wait_s * 1e6));
   const timespec wait_ts{wait_us / 1'000'000, (wait_us % 1'000'000) * 1000};
-  ::ppoll(fds.data(), fds.size(), &wait_ts, nullptr);
+  // Woken by a socket: serve it now, plan again next turn.
+  if (::ppoll(fds.data(), fds.size(), &wait_ts, nullptr) == 0) spin_until(plan.spin_until_s);
 
   t = elapsed_s();
   apply_faults(t);

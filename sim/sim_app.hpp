@@ -23,6 +23,9 @@ struct SimOptions {
   bool empty = false;              // no humans (record a background)
   double scanner_drift_ppm = 0.0;  // device clocks run fast (+) or slow (-)
   double truth_rate_hz = 100.0;
+  // Wait this long before each telegram by polling the clock instead of
+  // sleeping (see wake_plan.hpp); 0 = sleep to the instant.
+  double send_spin_s = 0.0;
 };
 
 class SimApp {
@@ -40,6 +43,7 @@ class SimApp {
   void publish_truth(double t_s);
   void publish_health(core::TimeUs now_us);
   void apply_faults(double t_s);   // scenario faults: scanners unplugged and back
+  void spin_until(double t_s) const;
 
   lcm::LCM& lcm_;
   const common::Clock& clock_;
@@ -51,6 +55,7 @@ class SimApp {
   common::HealthReporter health_;
   double next_truth_s_ = 0.0;
   std::uint64_t truth_published_ = 0;
+  double late_max_s_ = 0.0;
 };
 
 }  // namespace ssm::sim

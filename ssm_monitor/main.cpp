@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "ssm/common/process.hpp"
+#include "ssm/common/process_memory.hpp"
 #include "ssm_monitor/monitor_app.hpp"
 
 int main(int argc, char** argv) {
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   ssm::common::add_common_options(app, opts);
   CLI11_PARSE(app, argc, argv);
   ssm::common::setup_logging("ssm_monitor", opts.log_level);
+  ssm::common::prepare_process_memory_logged("ssm_monitor");
 
   ssm::monitor::MonitorSettings settings;
   try {

@@ -8,6 +8,7 @@
 #include "implementations.hpp"
 #include "ssm/common/clock.hpp"
 #include "ssm/common/process.hpp"
+#include "ssm/common/process_memory.hpp"
 #include "ssm/core/config.hpp"
 #include "tracker_app.hpp"
 
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   common::add_common_options(app, common_opts);
   CLI11_PARSE(app, argc, argv);
   common::setup_logging("tracker", common_opts.log_level);
+  common::prepare_process_memory_logged("tracker");
   if (!record_file.empty() && frames <= 0) {
     spdlog::critical("--record-background needs --frames N");
     return 2;

@@ -57,6 +57,7 @@ void TrackerApp::update_health(core::TimeUs now_us) {
     health_.set("scan_age_s_" + engine_.scanner_ids()[i], std::isfinite(age) ? age : -1.0);
   }
   health_.set("processing_time_us", engine_.last_processing_time_us());
+  health_.set("occlusion_time_us", engine_.last_occlusion_time_us());
   std::string text;
   const int8_t level = engine_.level(now_us, text);
   health_.set_level(level, text);

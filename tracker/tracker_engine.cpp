@@ -171,8 +171,10 @@ void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, Engin
   } else {
     out.tracks.push_back(std::move(m));
   }
+  const FrameTimer occlusion_timer(measure_processing_time_);
   const core::FrameOutput& fo = pipeline_.process_occlusion(frame);
   if (fo.occlusion_updated) {
+    last_occlusion_us_ = static_cast<double>(occlusion_timer.elapsed_us());
     ssm::occlusion_map_t o{};
     o.utime = frame.stamp_us;
     o.tracker_name = name();

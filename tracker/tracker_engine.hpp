@@ -56,6 +56,9 @@ class TrackerEngine {
   // Level (health_t::LEVEL_*) and text for HEALTH at now_us.
   int8_t level(core::TimeUs now_us, std::string& text) const;
   double last_processing_time_us() const { return last_processing_us_; }
+  // CPU us of the last frame's dynamic occlusion (0 before the first, or when
+  // processing time is not measured).
+  double last_occlusion_time_us() const { return last_occlusion_us_; }
   double scanner_age_s(int i, core::TimeUs now_us) const { return assembler_.age_s(i, now_us); }
   const core::TrackerPipeline& pipeline() const { return pipeline_; }
   // Off: processing_time_us = 0 and no CPU clock read per frame (a system
@@ -87,6 +90,7 @@ class TrackerEngine {
   int seq_ = 0;
   std::function<void(const ssm::track_list_t&)> tracks_sink_;
   double last_processing_us_ = 0.0;
+  double last_occlusion_us_ = 0.0;
   bool degraded_ = false;
   bool measure_processing_time_ = true;
   std::string degraded_text_;

@@ -11,12 +11,16 @@
 #   2. the pipeline and the logger for N seconds of scenario (default 60)
 #   3. stop everything (the robot first), then e2e_latency on the log.
 # --rt runs the cell real-time (SCHED_FIFO, launch key rt_priority), as a cell
-# would run its safety pipeline beside other work: logger 40 (the instrument:
-# receive times taken on arrival; its writer thread runs at normal priority),
-# sim 30 (the devices: telegrams leave on time), then downstream above upstream,
-# bridge 24, monitor 23, tracker 22, drivers 21 (work in flight finishes first);
-# drivers, tracker, monitor and logger share the first CPU (every wake-up along
-# the path is local: no inter-processor interrupt), sim and bridge the last.
+# would run its safety pipeline beside other work: logger 40 (the instrument),
+# sim 30 (the devices: telegrams leave on time; --send-spin-us 200, so that they
+# leave within microseconds of their instant, not a VM timer wake-up late), then
+# downstream above upstream, bridge 24, monitor 23, tracker 22, drivers 21 (work
+# in flight finishes first). The sim, drivers, tracker and monitor share the
+# first CPU: every hand-over along the measured path wakes a thread on a CPU
+# that is already awake (waking a halted virtual CPU costs ~0.1 ms here). The
+# logger and the bridge get the last CPU: the logger's turn on every message
+# stays off the path (its event times are the kernel's receive timestamps,
+# taken in the sender's context), the bridge follows the command.
 # Leaves DIR/trial.lcm, DIR/e2e.txt (the table), DIR/e2e.json, DIR/e2e_samples.csv,
 # DIR/scenario.yaml, DIR/stalls.txt (machine stalls, stall_probe.py), DIR/machine.txt (load average before/after) and one log per
 # process in DIR/processes/. Exit: 0 measured; 1 a process crashed or nothing was
@@ -101,10 +105,12 @@ d = yaml.safe_load(open(sys.argv[1]))
 prio = {"logger": 40, "sim": 30, "bridge": 24, "monitor": 23, "tracker": 22, "driver_left": 21, "driver_right": 21}
 import os
 cpus = sorted(os.sched_getaffinity(0))
-pipeline_cpu, device_cpu = cpus[0], cpus[-1]
+path_cpu, side_cpu = cpus[0], cpus[-1]
 for p in d["processes"]:
     p["rt_priority"] = prio[p["name"]]
-    p["cpus"] = device_cpu if p["name"] in ("sim", "bridge") else pipeline_cpu
+    p["cpus"] = side_cpu if p["name"] in ("logger", "bridge") else path_cpu
+    if p["name"] == "sim":
+        p["args"] = list(p.get("args", [])) + ["--send-spin-us", "200"]
 yaml.safe_dump(d, open(sys.argv[2], "w"), sort_keys=False)
 EOF
 fi
@@ -137,11 +143,13 @@ fi
 [[ -s $outdir/background.yaml ]] || { echo "run_e2e.sh: no background written" >&2; exit 1; }
 
 echo "-- pipeline"
-# The stall probe: a SCHED_FIFO 1 ms sleeper; its gaps are times the whole machine
-# did not run (this VM freezes for ~100 ms now and then under load).
-# One per CPU (taskset): a stall may freeze one virtual CPU only.
-probe_fifo=(chrt -f 50)
-chrt -f 50 true 2>/dev/null || probe_fifo=()
+# The stall probe: a 1 ms sleeper per CPU (taskset; a stall may freeze one
+# virtual CPU only) at SCHED_FIFO 1, the lowest real-time priority: it never
+# delays the pipeline, yet runs before any normal process, so a gap means the
+# CPU did not run at all (this VM freezes for ~100 ms now and then under load)
+# or real-time work held it for more than 5 ms.
+probe_fifo=(chrt -f 1)
+chrt -f 1 true 2>/dev/null || probe_fifo=()
 ncpu=$(nproc)
 for ((cpu = 0; cpu < ncpu; cpu++)); do
   taskset -c "$cpu" "${probe_fifo[@]}" python3 "$here/stall_probe.py" "$outdir/stalls.cpu$cpu.txt" &
@@ -151,20 +159,23 @@ if ! "${launch[@]}" "${trial_cfg[@]}" start >/dev/null; then
   echo "run_e2e.sh: the pipeline did not start; logs in $outdir/processes/trial" >&2
   exit 1
 fi
-# Every process must keep running for the whole window.
+# Every process must keep running for the whole window. The harness stays idle
+# meanwhile (a status query every second, two Python start-ups, perturbed the
+# pipeline's CPU); the supervisors' counts tell afterwards whether anything
+# stopped or was restarted during the window.
 crashed=0
 end_at=$(( $(date +%s) + seconds ))
-while (( $(date +%s) < end_at )); do
-  sleep 1
-  if ! "${launch[@]}" "${trial_cfg[@]}" status --json | python3 -c '
+while (( $(date +%s) < end_at )); do sleep 1; done
+if ! "${launch[@]}" "${trial_cfg[@]}" status --json | python3 -c '
 import json, sys
-bad = [r for r in json.load(sys.stdin) if not r.get("running")]
-for r in bad: print("run_e2e.sh: process " + r["name"] + ": " + str(r.get("state")), file=sys.stderr)
+bad = [r for r in json.load(sys.stdin)
+       if not r.get("running") or (r.get("crashes") or 0) > 0 or (r.get("starts") or 0) != 1]
+for r in bad:
+    print("run_e2e.sh: process %s: %s (starts %s, crashes %s)" % (r["name"], r.get("state"), r.get("starts"),
+          r.get("crashes")), file=sys.stderr)
 sys.exit(1 if bad else 0)'; then
-    crashed=1
-    break
-  fi
-done
+  crashed=1
+fi
 echo "-- stop (robot first)"
 "${launch[@]}" "${trial_cfg[@]}" stop >/dev/null
 stopped=1
