@@ -15,12 +15,11 @@
 # sim 30 (the devices: telegrams leave on time; --send-spin-us 200, so that they
 # leave within microseconds of their instant, not a VM timer wake-up late), then
 # downstream above upstream, bridge 24, monitor 23, tracker 22, drivers 21 (work
-# in flight finishes first). The sim, drivers, tracker and monitor share the
-# first CPU: every hand-over along the measured path wakes a thread on a CPU
-# that is already awake (waking a halted virtual CPU costs ~0.1 ms here). The
-# logger and the bridge get the last CPU: the logger's turn on every message
-# stays off the path (its event times are the kernel's receive timestamps,
-# taken in the sender's context), the bridge follows the command.
+# in flight finishes first). Drivers, tracker and monitor share the first CPU:
+# each hand-over after the telegram's arrival wakes a thread on a CPU that is
+# awake (waking a halted virtual CPU costs ~0.1 ms here). The sim, the logger and the
+# bridge get the last CPU: the logger's turn on every message and the robot
+# controller's work on each command stay off the path.
 # Leaves DIR/trial.lcm, DIR/e2e.txt (the table), DIR/e2e.json, DIR/e2e_samples.csv,
 # DIR/scenario.yaml, DIR/stalls.txt (machine stalls, stall_probe.py), DIR/machine.txt (load average before/after) and one log per
 # process in DIR/processes/. Exit: 0 measured; 1 a process crashed or nothing was
@@ -108,7 +107,7 @@ cpus = sorted(os.sched_getaffinity(0))
 path_cpu, side_cpu = cpus[0], cpus[-1]
 for p in d["processes"]:
     p["rt_priority"] = prio[p["name"]]
-    p["cpus"] = side_cpu if p["name"] in ("logger", "bridge") else path_cpu
+    p["cpus"] = side_cpu if p["name"] in ("logger", "bridge", "sim") else path_cpu
     if p["name"] == "sim":
         p["args"] = list(p.get("args", [])) + ["--send-spin-us", "200"]
 yaml.safe_dump(d, open(sys.argv[2], "w"), sort_keys=False)

@@ -1,7 +1,5 @@
 #include "retrack.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <map>
@@ -13,6 +11,7 @@
 #include "implementations.hpp"
 #include "lcm_convert.hpp"
 #include "scan_decode.hpp"
+#include "ssm/common/cpu_clock.hpp"
 #include "ssm/core/background.hpp"
 #include "ssm/core/config.hpp"
 #include "log_stream.hpp"
@@ -22,11 +21,7 @@ namespace ssm::tools {
 
 namespace {
 
-double cpu_s(clockid_t clock) {
-  timespec ts{};
-  clock_gettime(clock, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+double cpu_s(std::int64_t cpu_us) { return 1e-6 * static_cast<double>(cpu_us); }
 
 // Scanner index by scan channel, -1 for other channels.
 int scanner_of(const tracker::TrackerConfig& cfg, std::string_view channel) {
@@ -92,7 +87,7 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
     return std::chrono::duration<double>(Clock::now() - t0).count();
   };
   const auto wall0 = Clock::now();
-  const double cpu0 = cpu_s(CLOCK_PROCESS_CPUTIME_ID), main0 = cpu_s(CLOCK_THREAD_CPUTIME_ID);
+  const double cpu0 = cpu_s(common::process_cpu_us()), main0 = cpu_s(common::thread_cpu_us());
   RetrackStats st;
   tracker::TrackerConfig cfg = opt.config;
   cfg.impl = opt.impl;
@@ -145,23 +140,21 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
     const double file_bytes = std::max<double>(1.0, static_cast<double>(log.file_bytes()));
     ssm::laser_scan_t msg;
     StreamEvent ev;
-    core::TimeUs first = 0, prev = 0, now = 0;
+    core::TimeUs first = 0;
+    ReceiveClock clock;
     while (log.next(ev)) {
-      if (st.events_in == 0) first = prev = now = ev.utime;
+      if (st.events_in == 0) first = ev.utime;
       ++st.events_in;
-      // Receive-time jitter is tolerated (the engine's time is the running
-      // maximum); a real jump back (logs concatenated out of order) is not.
-      if (ev.utime < prev) {
-        const std::int64_t back = prev - ev.utime;
-        if (back > kMaxTimeBackstepUs)
-          throw std::runtime_error(opt.log.string() + ": event " + std::to_string(st.events_in - 1) +
-                                   " (byte offset " + std::to_string(ev.offset) + ") is " + std::to_string(back) +
-                                   " us earlier than the one before; re-tracking needs a time-ordered log");
-        ++st.time_backsteps;
-        st.max_backstep_us = std::max(st.max_backstep_us, back);
-      }
-      prev = ev.utime;
-      now = std::max(now, ev.utime);
+      // Receive-time jitter is tolerated; a real jump back (logs concatenated
+      // out of order) is not.
+      if (!clock.advance(ev.utime))
+        throw std::runtime_error(opt.log.string() + ": event " + std::to_string(st.events_in - 1) +
+                                 " (byte offset " + std::to_string(ev.offset) + ") is " +
+                                 std::to_string(clock.refused_backstep_us()) +
+                                 " us earlier than the one before; re-tracking needs a time-ordered log");
+      const core::TimeUs now = clock.now_us();
+      st.time_backsteps = clock.backsteps();
+      st.max_backstep_us = clock.max_backstep_us();
       if (ev.channel_id >= action.size()) {
         const std::string& ch = log.channels()[ev.channel_id];
         action.push_back(ch == cfg.channels.tracks || ch == cfg.channels.occlusion ? kReplace
@@ -196,9 +189,9 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
       }
       if (progress && st.events_in % 1000 == 0) progress(static_cast<double>(log.bytes_read()) / file_bytes, st);
     }
-    st.log_duration_s = core::us_to_s(prev - first);
+    st.log_duration_s = core::us_to_s(clock.last_us() - first);
     // The last frame may still be waiting for a scanner.
-    const core::TimeUs end = now + core::s_to_us(cfg.assembler.max_wait_s);
+    const core::TimeUs end = clock.now_us() + core::s_to_us(cfg.assembler.max_wait_s);
     engine.poll(end, produced);
     produced.tracks.erase(std::remove_if(produced.tracks.begin(), produced.tracks.end(),
                                          [](const auto& m) { return m.status == ssm::track_list_t::STATUS_FAULT; }),
@@ -215,8 +208,8 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
   }
   st.wall_s = seconds_since(wall0);
   st.other_s = st.wall_s - st.background_s - st.decode_s - st.track_s - st.write_wait_s;
-  st.main_cpu_s = cpu_s(CLOCK_THREAD_CPUTIME_ID) - main0;
-  st.writer_cpu_s = cpu_s(CLOCK_PROCESS_CPUTIME_ID) - cpu0 - st.main_cpu_s;
+  st.main_cpu_s = cpu_s(common::thread_cpu_us()) - main0;
+  st.writer_cpu_s = cpu_s(common::process_cpu_us()) - cpu0 - st.main_cpu_s;
   st.speed_cpu_x = st.main_cpu_s > 0 ? st.log_duration_s / st.main_cpu_s : 0.0;
   st.speed_x = st.wall_s > 0 ? st.log_duration_s / st.wall_s : 0.0;
   if (progress) progress(1.0, st);

@@ -8,6 +8,7 @@
 //
 // Background: from a file, or recorded from the log's first N scans of every
 // scanner (the cell must have been empty then; the report says which).
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -35,6 +36,39 @@ struct RetrackOptions {
 // logger timestamps channels on several threads); steps back up to this are
 // taken as jitter (the engine's time never goes back), longer ones refuse the log.
 inline constexpr std::int64_t kMaxTimeBackstepUs = 100'000;
+
+// The engine's time over a log's receive times: the running maximum. A step
+// back up to kMaxTimeBackstepUs is jitter, counted; a longer one is refused.
+class ReceiveClock {
+ public:
+  // False (and nothing changes) when t_us is more than kMaxTimeBackstepUs
+  // earlier than the event before.
+  bool advance(std::int64_t t_us) {
+    if (started_ && t_us < prev_us_) {
+      const std::int64_t back = prev_us_ - t_us;
+      if (back > kMaxTimeBackstepUs) {
+        refused_backstep_us_ = back;
+        return false;
+      }
+      ++backsteps_;
+      max_backstep_us_ = std::max(max_backstep_us_, back);
+    }
+    now_us_ = started_ ? std::max(now_us_, t_us) : t_us;
+    prev_us_ = t_us;
+    started_ = true;
+    return true;
+  }
+  std::int64_t now_us() const { return now_us_; }
+  std::int64_t last_us() const { return prev_us_; }   // the last accepted event's time
+  std::int64_t backsteps() const { return backsteps_; }
+  std::int64_t max_backstep_us() const { return max_backstep_us_; }
+  std::int64_t refused_backstep_us() const { return refused_backstep_us_; }   // of the last refusal
+
+ private:
+  bool started_ = false;
+  std::int64_t prev_us_ = 0, now_us_ = 0;
+  std::int64_t backsteps_ = 0, max_backstep_us_ = 0, refused_backstep_us_ = 0;
+};
 
 struct RetrackStats {
   std::int64_t events_in = 0;
