@@ -15,6 +15,23 @@ core::Scan to_scan(const ssm::laser_scan_t& m) {
   return s;
 }
 
+ssm::laser_scan_t to_scan_msg(const core::Scan& scan, const core::ScannerConfig& s, int32_t seq) {
+  ssm::laser_scan_t m{};
+  m.utime = scan.stamp_us;
+  m.device_utime = scan.stamp_us;
+  m.scanner_id = s.id;
+  m.seq = seq;
+  m.angle_min_rad = scan.angle_min_rad;
+  m.angle_increment_rad = scan.angle_increment_rad;
+  m.range_min_m = s.range_min_m;
+  m.range_max_m = s.range_max_m;
+  m.scan_time_s = 1.0 / s.rate_hz;
+  m.nranges = static_cast<int32_t>(scan.ranges_m.size());
+  m.ranges_m = scan.ranges_m;
+  m.nintensities = 0;
+  return m;
+}
+
 ssm::track_t to_track_msg(const core::Track& t, core::TimeUs stamp_us) {
   ssm::track_t m{};
   m.id = t.id;

@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "implementations.hpp"
+#include "lcm_convert.hpp"
 #include "retrack.hpp"
 #include "ssm/core/occlusion.hpp"
 #include "ssm/core/scan_synth.hpp"
@@ -137,15 +138,7 @@ const std::filesystem::path& bench_log() {
         scene.circles.insert(scene.circles.end(), pp.circles.begin(), pp.circles.end());
       }
       for (const auto& s : cfg.cell.scanners) {
-        const core::Scan sc = core::synth_scan(s, scene, t);
-        ssm::laser_scan_t m{};
-        m.utime = t;
-        m.scanner_id = s.id;
-        m.angle_min_rad = sc.angle_min_rad;
-        m.angle_increment_rad = sc.angle_increment_rad;
-        m.range_max_m = s.range_max_m;
-        m.nranges = static_cast<int32_t>(sc.ranges_m.size());
-        m.ranges_m = sc.ranges_m;
+        const ssm::laser_scan_t m = tracker::to_scan_msg(core::synth_scan(s, scene, t), s);
         b.resize(static_cast<std::size_t>(m.getEncodedSize()));
         m.encode(b.data(), 0, static_cast<int>(b.size()));
         w.write("SCAN_" + s.id, t + 1000, b.data(), b.size());
@@ -221,18 +214,9 @@ const std::filesystem::path& real_like_log() {
           continue;
         }
         const auto& s = cfg.cell.scanners[static_cast<std::size_t>(-1 - c)];
-        const core::Scan sc = core::synth_scan(s, scene, t);
-        ssm::laser_scan_t m{};
-        m.utime = t;
-        m.scanner_id = s.id;
-        m.seq = k;
-        m.angle_min_rad = sc.angle_min_rad;
-        m.angle_increment_rad = sc.angle_increment_rad;
-        m.range_max_m = s.range_max_m;
-        m.nranges = static_cast<int32_t>(sc.ranges_m.size());
-        m.ranges_m = sc.ranges_m;
+        ssm::laser_scan_t m = tracker::to_scan_msg(core::synth_scan(s, scene, t), s, k);
         m.nintensities = m.nranges;
-        m.intensities.assign(sc.ranges_m.size(), 100.0f);
+        m.intensities.assign(m.ranges_m.size(), 100.0f);
         b.resize(static_cast<std::size_t>(m.getEncodedSize()));
         m.encode(b.data(), 0, static_cast<int>(b.size()));
         w.write("SCAN_" + s.id, when, b.data(), b.size());

@@ -13,8 +13,23 @@ need_bins fail ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logge
 make_work ssm_e2e_test
 
 seconds=15
-"$SRC/bench/e2e/run_e2e.sh" --seconds $seconds --out "$work/out" --bin "$BIN" --frames 20 >"$work/run.log" 2>&1 ||
-  { tail -40 "$work/run.log"; fail "run_e2e.sh exited non-zero"; }
+# Real-time (--rt) where SCHED_FIFO is permitted, as the benchmark's numbers are
+# taken; the plain cell is what every trial test runs.
+rt=()
+if chrt -f 20 true 2>/dev/null; then rt=(--rt); else echo "NOTE: SCHED_FIFO not permitted: without --rt"; fi
+"$SRC/bench/e2e/run_e2e.sh" --seconds $seconds --out "$work/out" --bin "$BIN" --frames 20 "${rt[@]}" \
+  >"$work/run.log" 2>&1 || { tail -40 "$work/run.log"; fail "run_e2e.sh exited non-zero"; }
+if [[ ${#rt[@]} -gt 0 ]]; then
+  # The real-time cell: priorities and CPUs as generated, the sim sending on
+  # time, every pipeline process with its memory locked.
+  grep -q -- "--send-spin-us" "$work/out/sim_trial_rt.yaml" || fail "sim_trial_rt.yaml: no --send-spin-us for the sim"
+  for p in driver_left driver_right tracker monitor bridge logger sim; do
+    grep -q "SCHED_FIFO" "$work/out/processes/trial/$p.log" || fail "$p did not run SCHED_FIFO"
+    grep -q "memory locked (real-time)" "$work/out/processes/trial/$p.log" ||
+      { FAIL_FILES="out/processes/trial/$p.log"; fail "$p: memory not locked"; }
+  done
+  echo "ok   --rt: every process SCHED_FIFO with its memory locked"
+fi
 for f in trial.lcm e2e.txt e2e.json e2e_samples.csv machine.txt; do
   [[ -s $work/out/$f ]] || fail "no $f"
 done

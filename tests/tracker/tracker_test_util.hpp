@@ -39,21 +39,7 @@ inline ssm::laser_scan_t scan_msg(const core::CellConfig& cell, const core::Scan
                                   const core::SynthScene& people, core::TimeUs stamp_us, int seq = 0) {
   core::SynthScene scene = core::cell_scene(cell);
   scene.circles.insert(scene.circles.end(), people.circles.begin(), people.circles.end());
-  const core::Scan scan = core::synth_scan(s, scene, stamp_us);
-  ssm::laser_scan_t m{};
-  m.utime = stamp_us;
-  m.device_utime = stamp_us;
-  m.scanner_id = s.id;
-  m.seq = seq;
-  m.angle_min_rad = scan.angle_min_rad;
-  m.angle_increment_rad = scan.angle_increment_rad;
-  m.range_min_m = s.range_min_m;
-  m.range_max_m = s.range_max_m;
-  m.scan_time_s = 1.0 / s.rate_hz;
-  m.nranges = static_cast<int32_t>(scan.ranges_m.size());
-  m.ranges_m = scan.ranges_m;
-  m.nintensities = 0;
-  return m;
+  return tracker::to_scan_msg(core::synth_scan(s, scene, stamp_us), s, seq);
 }
 
 inline core::SynthScene one_person(core::Point2 p) {
