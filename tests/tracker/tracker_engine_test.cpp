@@ -86,6 +86,23 @@ TEST(TrackerEngine, BothScannersGiveOkListsWithScanUtimesAndAConfirmedTrack) {
   EXPECT_EQ(f.engine.level(kT0 + 9 * kPeriod + 3000, text), ssm::health_t::LEVEL_OK) << text;
 }
 
+TEST(TrackerEngine, OcclusionTimeIsTheCpuOfTheDynamicOcclusionAndZeroWhenNotMeasured) {
+  Fixture measured;
+  EXPECT_EQ(measured.engine.last_occlusion_time_us(), 0.0);   // before the first frame
+  const auto people = test::one_person({0.5, 1.2});
+  for (int k = 0; k < 3; ++k) measured.frame(k, people);
+  ASSERT_EQ(measured.out.occlusion.size(), 3u);
+  // Two 1081-beam views against the background: tens of microseconds at least
+  // (BM_DynamicOcclusion), more than the tracks of one person take.
+  EXPECT_GT(measured.engine.last_occlusion_time_us(), 0.0);
+
+  Fixture unmeasured;
+  unmeasured.engine.set_measure_processing_time(false);
+  for (int k = 0; k < 3; ++k) unmeasured.frame(k, people);
+  ASSERT_EQ(unmeasured.out.occlusion.size(), 3u);
+  EXPECT_EQ(unmeasured.engine.last_occlusion_time_us(), 0.0);
+}
+
 TEST(TrackerEngine, PclImplementationBehindTheSameInterface) {
   Fixture f("pcl");
   const auto people = test::one_person({-0.5, 1.5});
