@@ -3,28 +3,16 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ssm/core/lcm_json.hpp"
+
 namespace ssm::common {
 
 std::string json_escape(std::string_view s) {
-  std::string o = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
-      case '\r': o += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          o += buf;
-        } else {
-          o += c;
-        }
-    }
-  }
-  return o + "\"";
+  // One escaper for the project: core's, which also keeps the output valid
+  // UTF-8 (a stray byte becomes its Latin-1 code point).
+  std::string o;
+  core::lcm_json::append_string(o, s);
+  return o;
 }
 
 void JsonWriter::separate() {
