@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
       replay.publish_health();
       if (!next) break;
       // Sleep until the next event, but wake at least every 50 ms for HEALTH and signals.
-      const int64_t wait_us = std::clamp<int64_t>(*next - clock.now_us(), 0, 50'000);
+      const int64_t wait_us = std::clamp<int64_t>(*next - clock.now_utime(), 0, 50'000);
       if (wait_us > 0) std::this_thread::sleep_for(std::chrono::microseconds(wait_us));
     }
     spdlog::info("published {} events ({} loops)", replay.published(), replay.loops_done());

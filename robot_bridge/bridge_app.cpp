@@ -56,7 +56,7 @@ BridgeApp::BridgeApp(lcm::LCM& lcm, const common::Clock& clock, BridgeConfig con
       acks_(cfg_.ack_timeout_us),
       backoff_us_(cfg_.reconnect_min_us) {
   lcm_.subscribe(cfg_.channels.command, &BridgeApp::on_command_message, this);
-  command_ = gate_.command(clock_.now_us());
+  command_ = gate_.command(clock_.now_utime());
   spdlog::info("robot_bridge: controller {}:{}, robot {} ({} joints), monitor '{}', command timeout {} ms",
                cfg_.controller_host, cfg_.controller_port, cfg_.model.name, cfg_.model.dof(), cfg_.monitor_sender,
                cfg_.command_timeout_us / 1000);
@@ -65,7 +65,7 @@ BridgeApp::BridgeApp(lcm::LCM& lcm, const common::Clock& clock, BridgeConfig con
 // ---------------------------------------------------------------- main loop
 
 void BridgeApp::spin_once(int max_wait_ms) {
-  const TimeUs now = clock_.now_us();
+  const TimeUs now = clock_.now_utime();
   pollfd fds[2] = {};
   nfds_t n = 0;
   fds[n++] = {lcm_.getFileno(), POLLIN, 0};
@@ -80,7 +80,7 @@ void BridgeApp::spin_once(int max_wait_ms) {
       // Drain what is queued, bounded so the controller is served too.
       for (int i = 0; i < 64 && lcm_.handleTimeout(0) > 0; ++i) {}
     }
-    if (n > 1 && fds[1].revents) handle_link_io(fds[1].revents, clock_.now_us());
+    if (n > 1 && fds[1].revents) handle_link_io(fds[1].revents, clock_.now_utime());
   }
   tick();
 }
@@ -102,7 +102,7 @@ int BridgeApp::wait_ms(TimeUs now, int max_wait_ms) const {
 }
 
 void BridgeApp::tick() {
-  const TimeUs now = clock_.now_us();
+  const TimeUs now = clock_.now_utime();
   if (link_ == Link::kWaiting && now >= next_connect_us_) try_connect(now);
   if (link_ == Link::kConnecting && now - connect_started_us_ > cfg_.controller_timeout_us)
     disconnect("connect timed out", now);
@@ -145,7 +145,7 @@ void BridgeApp::tick() {
 // ---------------------------------------------------------------- SSM_COMMAND
 
 void BridgeApp::on_command_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  const TimeUs now = clock_.now_us();
+  const TimeUs now = clock_.now_utime();
   ssm::ssm_command_t msg;
   if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
     health_.count("decode_errors");

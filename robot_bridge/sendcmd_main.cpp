@@ -63,20 +63,20 @@ int main(int argc, char** argv) {
                         : ssm::core::CommandOp::kStop;
   c.speed_limit_m_s = c.op == ssm::core::CommandOp::kSlow ? limit_m_s : 0.0;
   c.reason = reason;
-  c.seq = seq >= 0 ? seq : clock.now_us();
-  const ssm::core::TimeUs start = clock.now_us();
+  c.seq = seq >= 0 ? seq : clock.now_utime();
+  const ssm::core::TimeUs start = clock.now_utime();
   const auto period = std::chrono::microseconds(rate_hz > 0 ? static_cast<long long>(1e6 / rate_hz) : 0);
   auto next = std::chrono::steady_clock::now();
   long long sent = 0;
   for (;;) {
-    c.utime = clock.now_us() - ssm::core::s_to_us(age_s);
+    c.utime = clock.now_utime() - ssm::core::s_to_us(age_s);
     std::optional<ssm::core::AuthTag> tag;
     if (key) tag = ssm::core::sign_command(c, *key);
     const ssm::ssm_command_t msg = ssm::common::encode_command(c, tag);
     lcm.publish(channel, &msg);
     ++sent;
     if (rate_hz <= 0 || ssm::common::shutdown_requested()) break;
-    if (duration_s > 0 && ssm::core::us_to_s(clock.now_us() - start) + 1.0 / rate_hz > duration_s) break;
+    if (duration_s > 0 && ssm::core::us_to_s(clock.now_utime() - start) + 1.0 / rate_hz > duration_s) break;
     ++c.seq;
     next += period;
     std::this_thread::sleep_until(next);

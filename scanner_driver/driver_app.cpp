@@ -21,7 +21,7 @@ DriverApp::DriverApp(lcm::LCM& lcm, const common::Clock& clock, DriverOptions op
       offset_(opt_.max_drift_ppm),
       backoff_(core::s_to_us(opt_.backoff_initial_s), core::s_to_us(opt_.backoff_max_s)),
       health_(lcm, "scanner_driver", opt_.id, opt_.health_rate_hz) {
-  disconnected_since_us_ = clock_.now_us();
+  disconnected_since_us_ = clock_.now_utime();
   for (const char* name : {"scans_published", "malformed_telegrams", "reconnects", "connect_failures",
                            "disconnects", "seq_gaps", "scan_gaps"})
     health_.count(name, 0.0);
@@ -29,7 +29,7 @@ DriverApp::DriverApp(lcm::LCM& lcm, const common::Clock& clock, DriverOptions op
 }
 
 void DriverApp::run_once() {
-  const core::TimeUs now_us = clock_.now_us();
+  const core::TimeUs now_us = clock_.now_utime();
   if (!client_.open()) {
     if (now_us >= next_attempt_us_) {
       try_connect(now_us);
@@ -40,7 +40,7 @@ void DriverApp::run_once() {
     }
   } else {
     const auto bytes = client_.read(opt_.poll_ms);
-    const core::TimeUs arrival_us = clock_.now_us();
+    const core::TimeUs arrival_us = clock_.now_utime();
     if (!bytes) {
       lose_connection(arrival_us, client_.error());
     } else if (!bytes->empty()) {
@@ -50,14 +50,14 @@ void DriverApp::run_once() {
       lose_connection(arrival_us, "no data for " + std::to_string(opt_.stream_timeout_s) + " s");
     }
   }
-  update_health(clock_.now_us());
+  update_health(clock_.now_utime());
 }
 
 void DriverApp::try_connect(core::TimeUs now_us) {
   if (!client_.connect(opt_.host, opt_.port, opt_.connect_timeout_ms) ||
       !client_.send_all(cola::frame("sEN LMDscandata 1"), opt_.connect_timeout_ms)) {
     health_.count("connect_failures");
-    const core::TimeUs next = backoff_.failed(clock_.now_us());
+    const core::TimeUs next = backoff_.failed(clock_.now_utime());
     if (client_.error() != last_error_ || backoff_.failures() == 1)
       spdlog::warn("{}:{}: {} (retry in {:.1f} s)", opt_.host, opt_.port, client_.error(), core::us_to_s(next - now_us));
     last_error_ = client_.error();
@@ -65,7 +65,7 @@ void DriverApp::try_connect(core::TimeUs now_us) {
     client_.close();
     return;
   }
-  const core::TimeUs t = clock_.now_us();
+  const core::TimeUs t = clock_.now_utime();
   if (ever_connected_) {
     ++reconnects_;
     health_.count("reconnects");

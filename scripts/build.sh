@@ -5,6 +5,9 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 scripts/install_deps.sh
+# Key files must be owner-only or every process refuses them; git records no
+# such permission, so a fresh checkout gets them here.
+chmod 600 config/keys/*.key
 gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
 [[ -f build/CMakeCache.txt ]] && gen=()
 cmake -S . -B build "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null

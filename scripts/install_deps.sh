@@ -6,7 +6,7 @@ PACKAGES=(
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless
   libeigen3-dev libpcl-dev libopencv-dev libyaml-cpp-dev libcli11-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev libsodium-dev libjsoncpp-dev libjchart2d-java python3 python3-yaml
-  iproute2 util-linux procps
+  iproute2 util-linux procps faketime
 )
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -19,7 +19,7 @@ SimApp::SimApp(lcm::LCM& lcm, const common::Clock& clock, core::Scenario scenari
       clock_(clock),
       scenario_(std::move(scenario)),
       options_(std::move(options)),
-      start_us_(clock.now_us()),
+      start_us_(clock.now_utime()),
       health_(lcm, "ssm_sim", scenario_.name, 2.0) {
   if (options_.empty) scenario_.humans.clear();
   for (std::size_t i = 0; i < scenario_.cell.scanners.size(); ++i) {
@@ -34,7 +34,7 @@ SimApp::SimApp(lcm::LCM& lcm, const common::Clock& clock, core::Scenario scenari
                scenario_.humans.size(), scanners_.size());
 }
 
-double SimApp::elapsed_s() const { return core::us_to_s(clock_.now_us() - start_us_); }
+double SimApp::elapsed_s() const { return core::us_to_s(clock_.now_utime() - start_us_); }
 
 core::Scene SimApp::scene_at(double t_s) const {
   core::Scene scene;
@@ -133,7 +133,7 @@ bool SimApp::run_once() {
     next_truth_s_ += period;
     if (next_truth_s_ < t) next_truth_s_ = t + period;
   }
-  publish_health(clock_.now_us());
+  publish_health(clock_.now_utime());
   return true;
 }
 

@@ -20,7 +20,7 @@ MonitorApp::MonitorApp(lcm::LCM& lcm, const common::Clock& clock, MonitorSetting
   lcm_.subscribe(s_.channels.tracks, &MonitorApp::on_tracks, this);
   lcm_.subscribe(s_.channels.robot_circles, &MonitorApp::on_robot, this);
   if (core::needs_occlusion(s_.decision)) lcm_.subscribe(s_.channels.occlusion, &MonitorApp::on_occlusion, this);
-  const TimeUs now = clock_.now_us();
+  const TimeUs now = clock_.now_utime();
   // Sequence numbers start at the start-up time in us: a restarted monitor
   // continues above every seq it sent before (it sends far fewer than 1e6
   // commands per second), so the bridge's replay check never refuses it.
@@ -36,7 +36,7 @@ MonitorApp::MonitorApp(lcm::LCM& lcm, const common::Clock& clock, MonitorSetting
 // ---------------------------------------------------------------- main loop
 
 void MonitorApp::spin_once(int max_wait_ms) {
-  const TimeUs now = clock_.now_us();
+  const TimeUs now = clock_.now_utime();
   if (lcm_.handleTimeout(wait_ms(now, max_wait_ms)) > 0) {
     // Drain what is queued (bounded, so the timers still run).
     for (int i = 0; i < 64 && lcm_.handleTimeout(0) > 0; ++i) {}
@@ -51,7 +51,7 @@ int MonitorApp::wait_ms(TimeUs now, int max_wait_ms) const {
 }
 
 void MonitorApp::tick() {
-  const TimeUs now = clock_.now_us();
+  const TimeUs now = clock_.now_utime();
   if (now - last_decision_us_ >= s_.decision_period_us) decide_now(now, "timer");
   if (last_tick_us_ != 0) tick_gap_max_us_ = std::max(tick_gap_max_us_, now - last_tick_us_);
   last_tick_us_ = now;
@@ -83,7 +83,7 @@ bool decode(const lcm::ReceiveBuffer* rbuf, Msg& msg) {
 }  // namespace
 
 void MonitorApp::on_tracks(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  const TimeUs now = clock_.now_us();
+  const TimeUs now = clock_.now_utime();
   ssm::track_list_t msg;
   if (!decode(rbuf, msg)) {
     health_.count("decode_errors");
@@ -102,7 +102,7 @@ void MonitorApp::on_tracks(const lcm::ReceiveBuffer* rbuf, const std::string& ch
 }
 
 void MonitorApp::on_robot(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  const TimeUs now = clock_.now_us();
+  const TimeUs now = clock_.now_utime();
   ssm::robot_circles_t msg;
   if (!decode(rbuf, msg)) {
     health_.count("decode_errors");
@@ -120,7 +120,7 @@ void MonitorApp::on_robot(const lcm::ReceiveBuffer* rbuf, const std::string& cha
 }
 
 void MonitorApp::on_occlusion(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  const TimeUs now = clock_.now_us();
+  const TimeUs now = clock_.now_utime();
   ssm::occlusion_map_t msg;
   if (!decode(rbuf, msg)) {
     health_.count("decode_errors");
@@ -195,7 +195,7 @@ void MonitorApp::publish_shutdown_stop() {
   decision_.reason = "stop: ssm_monitor shutting down";
   decision_.object_id = -1;
   decision_.robot_circle.clear();
-  publish_command(clock_.now_us());
+  publish_command(clock_.now_utime());
 }
 
 void MonitorApp::update_health(TimeUs now) {

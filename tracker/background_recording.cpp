@@ -56,17 +56,17 @@ void BackgroundRecording::on_message(const lcm::ReceiveBuffer* rbuf, const std::
 void BackgroundRecording::step(int timeout_ms) {
   lcm_.handleTimeout(timeout_ms);
   health_.set("frames_recorded", recorder_.min_frames());
-  health_.maybe_publish(clock_.now_us());
+  health_.maybe_publish(clock_.now_utime());
 }
 
 int BackgroundRecording::run(const std::filesystem::path& file) {
-  const core::TimeUs start = clock_.now_us();
+  const core::TimeUs start = clock_.now_utime();
   while (!done()) {
     if (common::shutdown_requested()) {
       spdlog::error("interrupted after {} of {} frames; no background written", recorder_.min_frames(), frames_);
       return 1;
     }
-    if (core::us_to_s(clock_.now_us() - start) > cfg_.record_timeout_s) {
+    if (core::us_to_s(clock_.now_utime() - start) > cfg_.record_timeout_s) {
       std::string got;
       for (const auto& s : cfg_.cell.scanners)
         got += " " + s.id + "=" + std::to_string(recorder_.frames(s.id));

@@ -30,7 +30,7 @@ TrackerApp::~TrackerApp() {
 }
 
 void TrackerApp::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  const core::TimeUs now = clock_.now_us();
+  const core::TimeUs now = clock_.now_utime();
   ssm::laser_scan_t msg;
   if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
     engine_.on_decode_error(channel);
@@ -68,7 +68,7 @@ void TrackerApp::step(int timeout_ms) {
   if (lcm_.handleTimeout(timeout_ms) > 0)
     for (int i = 0; i < 64 && lcm_.handleTimeout(0) > 0; ++i) {
     }
-  const core::TimeUs now = clock_.now_us();
+  const core::TimeUs now = clock_.now_utime();
   engine_.poll(now, out_);
   flush();
   update_health(now);

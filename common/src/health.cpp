@@ -22,20 +22,20 @@ void HealthReporter::set_level(int8_t level, std::string text) {
   text_ = std::move(text);
 }
 
-bool HealthReporter::maybe_publish(core::TimeUs now_us) {
-  if (last_publish_us_ != 0 && now_us - last_publish_us_ < period_us_) return false;
-  publish(now_us);
+bool HealthReporter::maybe_publish(core::TimeUs now_utime, core::TimeUs now_mono) {
+  if (published_ && now_mono - last_publish_mono_ < period_us_) return false;
+  publish(now_utime, now_mono);
   return true;
 }
 
-ssm::health_t HealthReporter::snapshot(core::TimeUs now_us) {
+ssm::health_t HealthReporter::snapshot(core::TimeUs now_utime, core::TimeUs now_mono) {
   ssm::health_t h;
-  h.utime = now_us;
+  h.utime = now_utime;
   h.process = process_;
   h.instance = instance_;
   h.level = level_;
   h.status_text = text_;
-  const double dt_s = last_publish_us_ ? core::us_to_s(now_us - last_publish_us_) : 0.0;
+  const double dt_s = published_ ? core::us_to_s(now_mono - last_publish_mono_) : 0.0;
   for (const auto& [name, value] : counters_) {
     h.metric_names.push_back(name);
     h.metric_values.push_back(value);
@@ -50,11 +50,12 @@ ssm::health_t HealthReporter::snapshot(core::TimeUs now_us) {
   return h;
 }
 
-void HealthReporter::publish(core::TimeUs now_us) {
-  const ssm::health_t h = snapshot(now_us);
+void HealthReporter::publish(core::TimeUs now_utime, core::TimeUs now_mono) {
+  const ssm::health_t h = snapshot(now_utime, now_mono);
   lcm_.publish(channel_, &h);
   counters_at_last_ = counters_;
-  last_publish_us_ = now_us;
+  last_publish_mono_ = now_mono;
+  published_ = true;
 }
 
 }  // namespace ssm::common

@@ -19,13 +19,6 @@ void put_string(std::vector<std::uint8_t>& out, const std::string& s) {
   out.insert(out.end(), s.begin(), s.end());
 }
 
-int hex_value(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
-
 }  // namespace
 
 std::vector<std::uint8_t> canonical_bytes(const CommandFields& c) {
@@ -53,38 +46,6 @@ AuthTag sign_command(const CommandFields& c, const AuthKey& key) {
 bool tag_matches(const CommandFields& c, const AuthTag& tag, const AuthKey& key) {
   const AuthTag expected = sign_command(c, key);
   return sodium_memcmp(expected.data(), tag.data(), tag.size()) == 0;
-}
-
-std::optional<AuthKey> parse_key_hex(std::string_view text) {
-  std::string digits;
-  std::istringstream lines{std::string(text)};
-  for (std::string line; std::getline(lines, line);) {
-    const auto hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    for (char ch : line)
-      if (!std::isspace(static_cast<unsigned char>(ch))) digits.push_back(ch);
-  }
-  if (digits.size() != 64) return std::nullopt;
-  AuthKey key{};
-  for (std::size_t i = 0; i < key.size(); ++i) {
-    const int hi = hex_value(digits[2 * i]), lo = hex_value(digits[2 * i + 1]);
-    if (hi < 0 || lo < 0) return std::nullopt;
-    key[i] = static_cast<std::uint8_t>(hi * 16 + lo);
-  }
-  return key;
-}
-
-std::optional<AuthKey> load_key_file(const std::filesystem::path& file, std::string& error) {
-  std::ifstream in(file);
-  if (!in) {
-    error = "cannot read key file '" + file.string() + "'";
-    return std::nullopt;
-  }
-  std::stringstream ss;
-  ss << in.rdbuf();
-  auto key = parse_key_hex(ss.str());
-  if (!key) error = "key file '" + file.string() + "' must hold exactly 64 hexadecimal digits";
-  return key;
 }
 
 const char* to_string(AuthVerdict v) {

@@ -145,7 +145,7 @@ void Recorder::poll() {
   health_.set("bytes_written", static_cast<double>(s.bytes_written));
   health_.set("files", s.parts);
   health_.set("rotation_failed", s.rotation_failed ? 1.0 : 0.0);
-  const core::TimeUs now = clock_.now_us();
+  const core::TimeUs now = clock_.now_utime();
   if (last_publish_us_ != 0 && now > last_publish_us_)
     health_.set("write_mb_s", static_cast<double>(s.bytes_written - bytes_at_publish_) / core::us_to_s(now - last_publish_us_) * 1e-6);
   else

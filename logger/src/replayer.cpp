@@ -30,7 +30,7 @@ core::TimeUs Replayer::due_us(std::size_t k) const {
 
 std::optional<core::TimeUs> Replayer::step() {
   if (selected_.empty()) return std::nullopt;
-  const core::TimeUs now = clock_.now_us();
+  const core::TimeUs now = clock_.now_utime();
   if (!started_ || next_ >= selected_.size()) {
     if (started_ && !opts_.loop) return std::nullopt;
     if (started_) ++loops_;
@@ -75,7 +75,7 @@ void Replayer::publish_health() {
   health_.set("position_s", next_ < selected_.size() && started_
                                 ? core::us_to_s(reader_.index()[selected_[next_]].utime - reader_.start_utime())
                                 : reader_.duration_s());
-  health_.maybe_publish(clock_.now_us());
+  health_.maybe_publish(clock_.now_utime());
 }
 
 }  // namespace ssm::logger

@@ -112,7 +112,7 @@ class BridgeTest : public ::testing::Test {
                core::DurationUs age_us = 0, std::optional<std::int64_t> seq = std::nullopt,
                std::optional<core::AuthKey> key = test_key()) {
     core::CommandFields c;
-    c.utime = clock.now_us() - age_us;
+    c.utime = clock.now_utime() - age_us;
     c.seq = seq ? *seq : ++monitor_seq;
     c.sender = std::move(sender);
     c.op = op;

@@ -107,7 +107,7 @@ class DriverAppTest : public ::testing::Test {
 
 TEST_F(DriverAppTest, StampsScansWithTheMinimumOffsetAndSplitsNothing) {
   DriverApp app(lcm_, clock_, options());
-  const core::TimeUs host0 = clock_.now_us();
+  const core::TimeUs host0 = clock_.now_utime();
   app.run_once();  // connects and sends the request
   ASSERT_TRUE(app.connected());
   EXPECT_EQ(scanner_.accept_and_read_request(), cola::frame("sEN LMDscandata 1"));

@@ -63,7 +63,7 @@ class MonitorAppTest : public ::testing::Test {
     lcm.subscribe("SSM_STATUS", &Received::on_status, &rx);
     lcm.subscribe("HEALTH", &Received::on_health, &rx);
   }
-  TimeUs now() const { return clock.now_us(); }
+  TimeUs now() const { return clock.now_utime(); }
   void drain(MonitorApp& app) {
     app.spin_once(0);
     while (lcm.handleTimeout(0) > 0) {}

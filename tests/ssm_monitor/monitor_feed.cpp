@@ -31,7 +31,7 @@
 namespace {
 
 using Clock = std::chrono::system_clock;
-std::int64_t now_us() {
+std::int64_t now_utime() {
   return std::chrono::duration_cast<std::chrono::microseconds>(Clock::now().time_since_epoch()).count();
 }
 
@@ -58,7 +58,7 @@ struct Checker {
   double contact_m = 1.15;
 
   void on_command(const lcm::ReceiveBuffer*, const std::string&, const ssm::ssm_command_t* m) {
-    const std::int64_t arrival = now_us();
+    const std::int64_t arrival = now_utime();
     const double t = (arrival - start_us) * 1e-6;
     ssm::core::CommandFields f;
     f.utime = m->utime;
@@ -128,11 +128,11 @@ int main(int argc, char** argv) {
   lcm::LCM lcm;
   if (!lcm.good()) return 2;
   lcm.subscribe("SSM_COMMAND", &Checker::on_command, &ck);
-  ck.start_us = now_us();
+  ck.start_us = now_utime();
   std::int64_t next_robot = ck.start_us, next_tracks = ck.start_us;
   std::int32_t seq = 0;
   for (;;) {
-    const std::int64_t now = now_us();
+    const std::int64_t now = now_utime();
     const double t = (now - ck.start_us) * 1e-6;
     if (t >= seconds) break;
     if (now >= next_robot) {
@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
       lcm.publish("OCCLUSION", &o);
       next_tracks += 40'000;
     }
-    const std::int64_t wait = std::min(next_robot, next_tracks) - now_us();
+    const std::int64_t wait = std::min(next_robot, next_tracks) - now_utime();
     lcm.handleTimeout(static_cast<int>(std::max<std::int64_t>(0, wait / 1000)));
   }
   std::printf("commands %d, bad tags %d, bad seq %d, max gap %.1f ms, STOP at D %.2f m\n", ck.count, ck.bad_tags,

@@ -40,10 +40,10 @@ int main(int argc, char** argv) {
   }
   ssm::common::SystemClock clock;
   ssm::common::HealthReporter health(lcm, process, name, rate_hz);
-  const auto t0 = clock.now_us();
+  const auto t0 = clock.now_utime();
   spdlog::info("health_beacon {} started (pid {})", name, static_cast<long>(getpid()));
   while (!ssm::common::shutdown_requested()) {
-    const auto now = clock.now_us();
+    const auto now = clock.now_utime();
     const double up_s = ssm::core::us_to_s(now - t0);
     if (exit_after_s > 0 && up_s >= exit_after_s) {
       spdlog::info("health_beacon {} exiting with {} after {} s", name, exit_code, exit_after_s);

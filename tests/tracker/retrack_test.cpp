@@ -205,12 +205,12 @@ TEST(ReceiveClock, JitterBackIsCountedAndTimeNeverGoesBack) {
   ASSERT_TRUE(c.advance(1'000'000));
   ASSERT_TRUE(c.advance(1'000'500));
   ASSERT_TRUE(c.advance(1'000'488));   // 12 us back: the logger's threads
-  EXPECT_EQ(c.now_us(), 1'000'500);
+  EXPECT_EQ(c.now_utime(), 1'000'500);
   EXPECT_EQ(c.last_us(), 1'000'488);
   ASSERT_TRUE(c.advance(1'000'490));   // still behind the maximum: not a new step back
-  EXPECT_EQ(c.now_us(), 1'000'500);
+  EXPECT_EQ(c.now_utime(), 1'000'500);
   ASSERT_TRUE(c.advance(1'000'600));
-  EXPECT_EQ(c.now_us(), 1'000'600);
+  EXPECT_EQ(c.now_utime(), 1'000'600);
   EXPECT_EQ(c.backsteps(), 1);
   EXPECT_EQ(c.max_backstep_us(), 12);
 }
@@ -223,7 +223,7 @@ TEST(ReceiveClock, AStepBackBeyondTheLimitIsRefusedAndChangesNothing) {
   EXPECT_FALSE(c.advance(5'000'000 - tools::kMaxTimeBackstepUs - 1 - tools::kMaxTimeBackstepUs));
   EXPECT_EQ(c.refused_backstep_us(), tools::kMaxTimeBackstepUs + 1);
   EXPECT_EQ(c.backsteps(), 1);
-  EXPECT_EQ(c.now_us(), 5'000'000);
+  EXPECT_EQ(c.now_utime(), 5'000'000);
   EXPECT_EQ(c.last_us(), 5'000'000 - tools::kMaxTimeBackstepUs);
 }
 

@@ -44,7 +44,7 @@ TEST(TrackerApp, SubscribesToTheCellsScannersAndPublishesTracksOcclusionHealth) 
                           tracker::tracker_implementations().create("legs", cfg.pipeline.cluster));
   const auto people = test::one_person({0.0, 2.0});
   for (int k = 0; k < 8; ++k) {
-    const TimeUs t = clock.now_us();
+    const TimeUs t = clock.now_utime();
     for (const auto& s : cfg.cell.scanners) {
       const auto m = test::scan_msg(cfg.cell, s, people, t, k);
       lcm.publish("SCAN_" + s.id, &m);
@@ -94,7 +94,7 @@ TEST(BackgroundRecording, RecordsNFramesOfEveryScannerSkippingBadScans) {
   tracker::BackgroundRecording rec(lcm, clock, cfg, 3);
   for (int k = 0; k < 4 && !rec.done(); ++k) {
     for (const auto& s : cfg.cell.scanners) {
-      auto m = test::scan_msg(cfg.cell, s, {}, clock.now_us() + k * 40'000, k);
+      auto m = test::scan_msg(cfg.cell, s, {}, clock.now_utime() + k * 40'000, k);
       if (k == 0 && s.id == "right") m.ranges_m[10] = -2.0f;   // skipped
       lcm.publish("SCAN_" + s.id, &m);
     }

@@ -152,7 +152,7 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
                                  " (byte offset " + std::to_string(ev.offset) + ") is " +
                                  std::to_string(clock.refused_backstep_us()) +
                                  " us earlier than the one before; re-tracking needs a time-ordered log");
-      const core::TimeUs now = clock.now_us();
+      const core::TimeUs now = clock.now_utime();
       st.time_backsteps = clock.backsteps();
       st.max_backstep_us = clock.max_backstep_us();
       if (ev.channel_id >= action.size()) {
@@ -191,7 +191,7 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
     }
     st.log_duration_s = core::us_to_s(clock.last_us() - first);
     // The last frame may still be waiting for a scanner.
-    const core::TimeUs end = clock.now_us() + core::s_to_us(cfg.assembler.max_wait_s);
+    const core::TimeUs end = clock.now_utime() + core::s_to_us(cfg.assembler.max_wait_s);
     engine.poll(end, produced);
     produced.tracks.erase(std::remove_if(produced.tracks.begin(), produced.tracks.end(),
                                          [](const auto& m) { return m.status == ssm::track_list_t::STATUS_FAULT; }),

@@ -58,7 +58,7 @@ class ReceiveClock {
     started_ = true;
     return true;
   }
-  std::int64_t now_us() const { return now_us_; }
+  std::int64_t now_utime() const { return now_us_; }
   std::int64_t last_us() const { return prev_us_; }   // the last accepted event's time
   std::int64_t backsteps() const { return backsteps_; }
   std::int64_t max_backstep_us() const { return max_backstep_us_; }

@@ -39,12 +39,12 @@ int run_live(const ssm::core::CellConfig& cell, const std::string& url, const ss
   } handler{&builder, &health};
   lcm.subscribe(".*", &Handler::on, &handler);
   const auto view = ssm::tools::fit_view(ssm::tools::scene_from_cell(cell), px_per_m);
-  const auto start = clock.now_us();
+  const auto start = clock.now_utime();
   cv::namedWindow("ssm_viewer", cv::WINDOW_AUTOSIZE);
   auto next_frame = start;
   while (!ssm::common::shutdown_requested()) {
     lcm.handleTimeout(10);
-    const auto now = clock.now_us();
+    const auto now = clock.now_utime();
     health.maybe_publish(now);
     if (now < next_frame) continue;
     next_frame = now + 50'000;  // 20 frames per second

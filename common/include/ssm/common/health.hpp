@@ -6,6 +6,7 @@
 #include <map>
 #include <string>
 
+#include "ssm/common/clock.hpp"
 #include "ssm/core/time.hpp"
 #include "ssm/health_t.hpp"
 
@@ -21,16 +22,23 @@ class HealthReporter {
   double counter(const std::string& name) const;
   void set_level(int8_t level, std::string text);  // health_t::LEVEL_*
 
-  // Publishes when the interval has passed; returns true when it did.
-  bool maybe_publish(core::TimeUs now_us);
-  void publish(core::TimeUs now_us);
-  ssm::health_t snapshot(core::TimeUs now_us);
+  // Publishes when the interval has passed on the monotonic clock (stamped
+  // with the wall clock); returns true when it did.
+  bool maybe_publish(const Clock& clock) { return maybe_publish(clock.now_utime(), clock.now_mono()); }
+  bool maybe_publish(core::TimeUs now_utime, core::TimeUs now_mono);
+  // One timeline for both (tests).
+  bool maybe_publish(core::TimeUs now_us) { return maybe_publish(now_us, now_us); }
+  void publish(core::TimeUs now_utime, core::TimeUs now_mono);
+  void publish(core::TimeUs now_us) { publish(now_us, now_us); }
+  ssm::health_t snapshot(core::TimeUs now_utime, core::TimeUs now_mono);
+  ssm::health_t snapshot(core::TimeUs now_us) { return snapshot(now_us, now_us); }
 
  private:
   lcm::LCM& lcm_;
   std::string process_, instance_, channel_;
   core::DurationUs period_us_;
-  core::TimeUs last_publish_us_ = 0;
+  core::TimeUs last_publish_mono_ = 0;
+  bool published_ = false;
   std::map<std::string, double> counters_, gauges_, counters_at_last_;
   int8_t level_ = ssm::health_t::LEVEL_OK;
   std::string text_ = "ok";

@@ -16,12 +16,12 @@
 #include <string_view>
 #include <vector>
 
+#include "ssm/core/key_file.hpp"
+#include "ssm/core/message_auth.hpp"
 #include "ssm/core/time.hpp"
 
 namespace ssm::core {
 
-using AuthKey = std::array<std::uint8_t, 32>;
-using AuthTag = std::array<std::uint8_t, 32>;
 
 // ssm_command_t.OP_* values.
 enum class CommandOp : std::int8_t { kResume = 0, kSlow = 1, kStop = 2 };
@@ -45,10 +45,6 @@ AuthTag sign_command(const CommandFields& c, const AuthKey& key);
 // Constant-time comparison.
 bool tag_matches(const CommandFields& c, const AuthTag& tag, const AuthKey& key);
 
-// Parses 64 hex digits (whitespace and `#` comment lines ignored).
-std::optional<AuthKey> parse_key_hex(std::string_view text);
-// Reads a key file; on failure `error` says what is wrong with which file.
-std::optional<AuthKey> load_key_file(const std::filesystem::path& file, std::string& error);
 
 enum class AuthVerdict {
   kAccepted,
