@@ -1,8 +1,5 @@
 #include "ssm/common/command_codec.hpp"
 
-#include <algorithm>
-#include <iterator>
-
 namespace ssm::common {
 
 DecodedCommand decode_command(const ssm::ssm_command_t& msg) {
@@ -23,27 +20,20 @@ DecodedCommand decode_command(const ssm::ssm_command_t& msg) {
   c.reason = msg.reason;
   c.object_id = msg.object_id;
   c.robot_circle = msg.robot_circle;
-  if (std::any_of(std::begin(msg.auth_tag), std::end(msg.auth_tag), [](std::uint8_t b) { return b != 0; })) {
-    core::AuthTag tag;
-    std::copy(std::begin(msg.auth_tag), std::end(msg.auth_tag), tag.begin());
-    in.tag = tag;
-  }
   return in;
 }
 
-ssm::ssm_command_t encode_command(const core::CommandFields& c, const std::optional<core::AuthTag>& tag) {
+ssm::ssm_command_t encode_command(const core::CommandFields& c) {
   ssm::ssm_command_t msg{};
   msg.utime = c.utime;
-  msg.sender_seq = c.seq;
-  msg.sent_utime = c.utime;
-  msg.sender = c.sender;
   msg.op = static_cast<int8_t>(c.op);
   msg.speed_limit_m_s = c.speed_limit_m_s;
   msg.reason = c.reason;
   msg.object_id = c.object_id;
   msg.robot_circle = c.robot_circle;
-  std::fill(std::begin(msg.auth_tag), std::end(msg.auth_tag), 0);
-  if (tag) std::copy(tag->begin(), tag->end(), std::begin(msg.auth_tag));
+  msg.sender = c.sender;
+  msg.sender_seq = c.seq;
+  msg.sent_utime = c.utime;
   return msg;
 }
 

@@ -1,10 +1,10 @@
 #pragma once
 // The one ssm_command_t <-> core::CommandFields codec, shared by the monitor
-// (signs and publishes), the bridge (receives and verifies) and
-// robot_bridge_sendcmd, so that what is signed and what is checked can never
-// be converted in two different ways (core/command_auth.hpp signs the fields).
-#include <optional>
-
+// (publishes), the bridge (receives) and robot_bridge_sendcmd. Authentication
+// is not the codec's business: the trailer (sender, sender_seq, sent_utime,
+// auth_tag) is filled and signed by common::MessageSigner and checked on the
+// received bytes by common::SignedInput (docs/authentication.md); the codec
+// only copies sender and sender_seq into the fields for logs and the gate.
 #include "ssm/core/command_auth.hpp"
 #include "ssm/ssm_command_t.hpp"
 
@@ -12,16 +12,13 @@ namespace ssm::common {
 
 struct DecodedCommand {
   core::CommandFields fields;
-  std::optional<core::AuthTag> tag;  // present only when auth_valid == 1
-  bool op_known = true;              // false: an op outside OP_*, read as STOP
+  bool op_known = true;  // false: an op outside OP_*, read as STOP
 };
 
-// An unknown op becomes STOP (fail closed); its tag can then not match, so it
-// is obeyed as an unauthenticated STOP and can never move the robot. An
-// auth_valid other than 1 means unsigned: the tag bytes are ignored.
+// An unknown op becomes STOP (fail closed).
 DecodedCommand decode_command(const ssm::ssm_command_t& msg);
 
-// `tag` empty: unsigned (auth_valid 0, auth_tag all zero).
-ssm::ssm_command_t encode_command(const core::CommandFields& c, const std::optional<core::AuthTag>& tag);
+// The command fields; the trailer stays empty (unsigned) until a MessageSigner signs it.
+ssm::ssm_command_t encode_command(const core::CommandFields& c);
 
 }  // namespace ssm::common
