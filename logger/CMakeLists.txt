@@ -1,4 +1,4 @@
-# logger/: record, replay, inspect and cut LCM logs (SPEC section 8).
+# logger/: record, replay, inspect, verify and cut LCM logs (see README.md).
 
 # The .lcm texts, embedded so the log tools decode every type they were built with.
 file(GLOB lcm_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lcmtypes/*.lcm)
@@ -14,12 +14,12 @@ add_custom_command(
 # ssm_logio: reading, writing and decoding logs; for every tool that reads logs.
 add_library(ssm_logio STATIC
   src/event_format.cpp src/log_reader.cpp src/log_writer.cpp src/log_select.cpp src/channel_filter.cpp
-  src/lcm_types.cpp src/log_tools.cpp src/event_queue.cpp src/lcm_url.cpp ${embedded_cpp})
+  src/lcm_types.cpp src/log_tools.cpp src/log_verify.cpp src/event_queue.cpp src/lcm_url.cpp ${embedded_cpp})
 target_include_directories(ssm_logio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ssm_logio PUBLIC ssm_core PkgConfig::LCM Threads::Threads PRIVATE ssm_warnings)
 
-# The recorder and replayer apps (they publish HEALTH, so they need ssm_common).
-add_library(ssm_logger_apps STATIC src/recorder.cpp src/replayer.cpp)
+# The recorder and replayer apps (they publish HEALTH and re-sign, so they need ssm_common).
+add_library(ssm_logger_apps STATIC src/recorder.cpp src/replayer.cpp src/resign.cpp)
 target_link_libraries(ssm_logger_apps PUBLIC ssm_logio ssm_common PRIVATE ssm_warnings)
 
 add_executable(ssm_logger ssm_logger_main.cpp)

@@ -1,4 +1,4 @@
-// ssm_logtool: inspect (info), decode (dump), cut and digest LCM event logs.
+// ssm_logtool: inspect (info), decode (dump), verify tags, cut and digest LCM event logs.
 #include <spdlog/spdlog.h>
 
 #include <iostream>
@@ -8,12 +8,14 @@
 #include "ssm/logger/lcm_types.hpp"
 #include "ssm/logger/log_reader.hpp"
 #include "ssm/logger/log_tools.hpp"
+#include "ssm/logger/log_verify.hpp"
 
 int main(int argc, char** argv) {
   using namespace ssm;
-  CLI::App app{"Inspects LCM event logs: info, dump (JSON lines), cut, digest."};
+  CLI::App app{"Inspects LCM event logs: info, dump (JSON lines), verify (authentication tags), cut, digest."};
   app.require_subcommand(1);
-  std::string file, channel, exclude, out;
+  std::string file, channel, exclude, out, keys_path;
+  bool json_out = false;
   std::vector<std::string> lcm_paths;
   double start_s = 0, end_s = std::numeric_limits<double>::infinity();
   std::string log_level = "warn";
@@ -33,6 +35,10 @@ int main(int argc, char** argv) {
   dump->add_option("--start", start_s, "From this time, seconds from the log's first event");
   dump->add_option("--end", end_s, "Up to this time, seconds from the log's first event");
   dump->add_option("--lcm-path", lcm_paths, "Extra .lcm files or directories to decode (repeatable)");
+  auto* verify = app.add_subcommand("verify", "Per channel: messages with a valid, no (unsigned) or a bad tag");
+  add_file(verify);
+  verify->add_option("--keys", keys_path, "Directory of key files (every *.key in it), or one key file")->required();
+  verify->add_flag("--json", json_out, "One JSON object instead of the table");
   auto* cut = app.add_subcommand("cut", "Copy a time range into a new log");
   add_file(cut);
   cut->add_option("--start", start_s, "From this time, seconds from the log's first event (default: 0)");
@@ -62,6 +68,19 @@ int main(int argc, char** argv) {
       if (st.errors) spdlog::error("{}: {} events did not decode as their type says", file, st.errors);
       if (st.unknown) spdlog::info("{}: {} events of unknown type (dumped as size and fingerprint)", file, st.unknown);
       return st.errors ? 1 : 0;
+    } else if (*verify) {
+      std::vector<std::string> errors;
+      const logger::LoadedKeys keys = logger::load_key_dir(keys_path, errors);
+      if (!errors.empty()) {
+        for (const auto& e : errors) spdlog::critical("{}", e);
+        return 2;
+      }
+      const auto report = logger::verify_log(reader, logger::builtin_types(), keys.keys);
+      std::string names;
+      for (const auto& f : keys.files) names += (names.empty() ? "" : ", ") + f.filename().string();
+      if (!json_out) std::cout << "keys: " << keys.keys.size() << " (" << names << ")\n";
+      if (json_out) logger::print_verify_json(std::cout, report, file, keys.keys.size());
+      else logger::print_verify(std::cout, report);
     } else if (*cut) {
       const auto n = logger::cut_log(reader, start_s, end_s, out, filter);
       spdlog::info("wrote {} events to {}", n, out);

@@ -57,6 +57,9 @@ void Recorder::writer_loop() {
     if (pthread_setschedparam(pthread_self(), SCHED_OTHER, &param) != 0)
       spdlog::warn("ssm_logger: cannot lower the writer thread to normal scheduling");
   }
+  // The flush period and the error-log rate limit are intervals: the
+  // monotonic clock (steady_clock) measures them. The thread reads it
+  // directly: it must flush on time even when a test drives the app's Clock by hand.
   using Steady = std::chrono::steady_clock;
   const auto flush_period = std::chrono::milliseconds(std::max(opts_.flush_ms, 1));
   auto last_flush = Steady::now();
@@ -145,9 +148,12 @@ void Recorder::poll() {
   health_.set("bytes_written", static_cast<double>(s.bytes_written));
   health_.set("files", s.parts);
   health_.set("rotation_failed", s.rotation_failed ? 1.0 : 0.0);
-  const core::TimeUs now = clock_.now_utime();
-  if (last_publish_us_ != 0 && now > last_publish_us_)
-    health_.set("write_mb_s", static_cast<double>(s.bytes_written - bytes_at_publish_) / core::us_to_s(now - last_publish_us_) * 1e-6);
+  // The write rate's interval is measured on the monotonic clock (a wall
+  // clock step would give a negative or huge rate).
+  const core::TimeUs now_mono = clock_.now_mono();
+  if (has_published_ && now_mono > last_publish_mono_)
+    health_.set("write_mb_s", static_cast<double>(s.bytes_written - bytes_at_publish_) /
+                                  core::us_to_s(now_mono - last_publish_mono_) * 1e-6);
   else
     health_.set("write_mb_s", 0.0);
   reported_ = s;
@@ -159,9 +165,10 @@ void Recorder::poll() {
     health_.set_level(ssm::health_t::LEVEL_WARN, std::to_string(s.dropped) + " messages dropped (queue full)");
   else
     health_.set_level(ssm::health_t::LEVEL_OK, "recording to " + current_file().string());
-  if (health_.maybe_publish(now)) {
+  if (health_.maybe_publish(clock_.now_utime(), now_mono)) {
     bytes_at_publish_ = s.bytes_written;
-    last_publish_us_ = now;
+    last_publish_mono_ = now_mono;
+    has_published_ = true;
   }
 }
 

@@ -19,36 +19,55 @@ Replayer::Replayer(lcm::LCM& lcm, const common::Clock& clock, const LogReader& r
   const ChannelFilter filter(opts_.channels, opts_.exclude);
   selected_ = select_events(reader_, opts_.start_s, opts_.end_s, filter);
   for (const std::string& c : reader_.channels()) out_channel_.push_back(remap_.apply(c));
+  // Like a restarted sender, the new seqs start above anything the senders
+  // (or an earlier replay) used: the start-up time in us.
+  if (opts_.resign_key) resigner_.emplace(*opts_.resign_key, clock_.now_utime());
 }
 
 core::TimeUs Replayer::due_us(std::size_t k) const {
-  if (opts_.speed == 0) return t0_us_;
+  if (opts_.speed == 0) return t0_mono_;
   const double dt_us = static_cast<double>(reader_.index()[selected_[k]].utime - base_utime_) / opts_.speed;
   // A non-monotonic log has events "before" the first: play them at once.
-  return t0_us_ + static_cast<int64_t>(std::max(dt_us, 0.0));
+  return t0_mono_ + static_cast<int64_t>(std::max(dt_us, 0.0));
 }
 
 std::optional<core::TimeUs> Replayer::step() {
   if (selected_.empty()) return std::nullopt;
-  const core::TimeUs now = clock_.now_utime();
+  const core::TimeUs now = clock_.now_mono();
+  const core::TimeUs now_utime = clock_.now_utime();
   if (!started_ || next_ >= selected_.size()) {
     if (started_ && !opts_.loop) return std::nullopt;
     if (started_) ++loops_;
     started_ = true;
     next_ = 0;
-    t0_us_ = now;
+    t0_mono_ = now;
+    t0_utime_ = now_utime;
     base_utime_ = reader_.index()[selected_.front()].utime;
   }
+  const ReplayTimeMap time_map{base_utime_, t0_utime_, opts_.speed};
   constexpr std::size_t kMaxBatch = 2000;  // keeps signals and HEALTH responsive
   for (std::size_t n = 0; next_ < selected_.size() && n < kMaxBatch; ++n) {
     if (due_us(next_) > now) return due_us(next_);
     const EventView ev = reader_.event(selected_[next_]);
     lag_us_ = opts_.speed == 0 ? 0 : now - due_us(next_);
-    if (lcm_.publish(out_channel_[reader_.index()[selected_[next_]].channel_id], ev.data,
-                     static_cast<unsigned int>(ev.size)) != 0)
+    const uint8_t* data = ev.data;
+    std::size_t size = ev.size;
+    if (resigner_) {
+      switch (resigner_->resign(ev.data, ev.size, time_map, now_utime)) {
+        case Resigner::Result::kResigned:
+          data = resigner_->bytes().data();
+          size = resigner_->bytes().size();
+          ++resigned_;
+          break;
+        case Resigner::Result::kDecodeError: ++resign_errors_; break;
+        case Resigner::Result::kNotSigned: break;
+      }
+    }
+    if (lcm_.publish(out_channel_[reader_.index()[selected_[next_]].channel_id], data,
+                     static_cast<unsigned int>(size)) != 0)
       ++publish_errors_;
     ++published_;
-    published_bytes_ += ev.size;
+    published_bytes_ += size;
     ++next_;
   }
   if (next_ < selected_.size()) return now;
@@ -62,11 +81,20 @@ void Replayer::publish_health() {
   published_reported_ = published_;
   bytes_reported_ = published_bytes_;
   errors_reported_ = publish_errors_;
+  if (resigner_) {
+    health_.count("resigned", static_cast<double>(resigned_ - resigned_reported_));
+    health_.count("resign_errors", static_cast<double>(resign_errors_ - resign_errors_reported_));
+    resigned_reported_ = resigned_;
+    resign_errors_reported_ = resign_errors_;
+  }
   health_.set("selected_events", static_cast<double>(selected_.size()));
   health_.set("lag_ms", static_cast<double>(lag_us_) * 1e-3);
   health_.set("truncated_tail_bytes", static_cast<double>(reader_.truncated_tail_bytes()));
   if (publish_errors_ > 0)
     health_.set_level(ssm::health_t::LEVEL_ERROR, std::to_string(publish_errors_) + " publish errors");
+  else if (resign_errors_ > 0)
+    health_.set_level(ssm::health_t::LEVEL_WARN,
+                      std::to_string(resign_errors_) + " signed-type messages did not decode (sent unchanged)");
   else if (reader_.truncated_tail_bytes() > 0)
     health_.set_level(ssm::health_t::LEVEL_WARN, "log ends in a cut-off event (ignored)");
   else
@@ -75,7 +103,7 @@ void Replayer::publish_health() {
   health_.set("position_s", next_ < selected_.size() && started_
                                 ? core::us_to_s(reader_.index()[selected_[next_]].utime - reader_.start_utime())
                                 : reader_.duration_s());
-  health_.maybe_publish(clock_.now_utime());
+  health_.maybe_publish(clock_);
 }
 
 }  // namespace ssm::logger

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Logger round trip over real LCM multicast (inside the private network
-# namespace ctest gives us, see netns_run.sh). SPEC section 8, issue 2:
+# namespace ctest gives us, see netns_run.sh):
 #  1. lcm_stress_publisher sends 10 000 messages of every type at their
 #     nominal rates (two 1081-beam scanners at 200 Hz among them) plus two
 #     foreign payloads -> ssm_logger records them all (zero drops) and
@@ -11,13 +11,19 @@
 #  3. ssm_replay --speed 10 into a second ssm_logger: byte-identical payloads;
 #     --channels/--exclude/--remap into a logger with --split-mb: the same
 #     payloads, renamed, in numbered parts.
+#     ssm_logtool verify: every signed-type message counted as unsigned, the
+#     commands' made-up tags as invalid, the rest as not signed types; a key
+#     file others may read is refused, naming it.
+#  3c. ssm_replay --resign KEY (with a key from ssm_keygen): every signed-type
+#     message recorded from it verifies with the key, with fresh seqs and
+#     utimes moved to the replay's time.
 #  4. ssm_replay --start/--end (time seek) equals ssm_logtool cut of the range;
 #     --loop repeats the range.
 #  5. lcm-logplayer (the Debian tool) plays our file: same payloads.
 #  6. a copy cut at an arbitrary byte reads back to its last whole event;
 #     garbage is rejected with a clear message; existing files are never
 #     overwritten.
-# Must stay well under 60 s (about 15 s here).
+# Must stay well under 60 s (about 20 s here).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 export LCM_DEFAULT_URL=$LOCAL_LCM_URL
@@ -112,9 +118,9 @@ expect_msg() {
   got=$(first_msg "$1")
   [[ "$got" == "$2" ]] || fail "dump of $1:"$'\n'"  got  $got"$'\n'"  want $2"
 }
-expect_msg ROBOT_STATE '{"utime":1700000000000000,"controller_utime":0,"seq":0,"tcp_x_m":0.4,"tcp_y_m":0.1,"tcp_z_m":0.3,"tcp_roll_rad":3.14159,"tcp_pitch_rad":0,"tcp_yaw_rad":-1.5,"njoints":6,"joint_positions":[0.1,-0.2,0.3,-0.4,0.5,-0.6],"config_shoulder":1,"config_elbow":0,"config_wrist":1,"wrist_turns":-1,"commanded_speed_m_s":0.5,"speed_override":0.75,"motion_state":0,"last_ack_seq":-1}}'
-expect_msg SSM_COMMAND '{"utime":1700000000000000,"seq":0,"sender":"ssm_monitor","op":1,"speed_limit_m_s":0.25,"reason":"human \"3\" within 1.2 m\n","object_id":3,"robot_circle":"tool","auth_valid":1,"auth_tag":[7,15,23,31,39,47,55,63,71,79,87,95,103,111,119,127,135,143,151,159,167,175,183,191,199,207,215,223,231,239,247,255]}}'
-expect_msg OCCLUSION '{"utime":1700000000000000,"tracker_name":"legs","npolygons":2,"polygons":[{"kind":0,"npoints":3,"x_m":[0,0.5,1],"y_m":[-0,-0.25,-0.5]},{"kind":1,"npoints":4,"x_m":[1,1.5,2,2.5],"y_m":[-0,-0.25,-0.5,-0.75]}]}}'
+expect_msg ROBOT_STATE '{"utime":1700000000000000,"controller_utime":0,"seq":0,"tcp_x_m":0.4,"tcp_y_m":0.1,"tcp_z_m":0.3,"tcp_roll_rad":3.14159,"tcp_pitch_rad":0,"tcp_yaw_rad":-1.5,"njoints":6,"joint_positions":[0.1,-0.2,0.3,-0.4,0.5,-0.6],"config_shoulder":1,"config_elbow":0,"config_wrist":1,"wrist_turns":-1,"commanded_speed_m_s":0.5,"speed_override":0.75,"motion_state":0,"last_ack_seq":-1,"sender":"robot_bridge","sender_seq":0,"sent_utime":1700000000000100,"auth_tag":[0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0]}}'
+expect_msg SSM_COMMAND '{"utime":1700000000000000,"op":1,"speed_limit_m_s":0.25,"reason":"human \"3\" within 1.2 m\n","object_id":3,"robot_circle":"tool","sender":"ssm_monitor","sender_seq":0,"sent_utime":1700000000000250,"auth_tag":[7,15,23,31,39,47,55,63,71,79,87,95,103,111,119,127,135,143,151,159,167,175,183,191,199,207,215,223,231,239,247,255]}}'
+expect_msg OCCLUSION '{"utime":1700000000000000,"tracker_name":"legs","npolygons":2,"polygons":[{"kind":0,"npoints":3,"x_m":[0,0.5,1],"y_m":[-0,-0.25,-0.5]},{"kind":1,"npoints":4,"x_m":[1,1.5,2,2.5],"y_m":[-0,-0.25,-0.5,-0.75]}],"sender":"tracker","sender_seq":0,"sent_utime":1700000000000100,"auth_tag":[0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0]}}'
 expect_msg GROUND_TRUTH '{"utime":1700000000000000,"tcp_x_m":0.4,"tcp_y_m":0.1,"tcp_z_m":0.3,"tcp_vx_m_s":0.2,"tcp_vy_m_s":0,"tcp_speed_m_s":0.2,"robot_motion":0,"contact_threshold_m":0.45,"contact":0,"contact_human_id":-1,"min_distance_m":1.75,"nhumans":1,"humans":[{"id":7,"x_m":2,"y_m":-1,"vx_m_s":-0.5,"vy_m_s":0}]}}'
 expect_msg HEALTH_SIM '{"utime":1700000000000000,"process":"scanner_driver","instance":"A","level":1,"status_text":"late scans","nmetrics":2,"metric_names":["scan_rate_hz","decode_errors"],"metric_values":[199.5,"inf"]}}'
 first_msg ROBOT_CIRCLES | grep -q '^{"utime":1700000000000000,"commanded_speed_m_s":0.5,"speed_override":1,"motion_state":1,"ncircles":4,"circles":\[{"name":"tool","x_m":0,"y_m":0,"vx_m_s":0,"vy_m_s":-0,"radius_m":0.15},{"name":"forearm",' \
@@ -135,6 +141,38 @@ grep -qx '{"channel":"FOREIGN","utime":[0-9]*,"type":null,"size":16,"fingerprint
 grep -qx '{"channel":"FOREIGN_SHORT","utime":[0-9]*,"type":null,"size":3,"fingerprint":null}' "$work/first.jsonl" \
   || fail "dump: the 3-byte payload is not shown as size without fingerprint"
 [[ $("$BIN/ssm_logtool" dump "$work/first.lcm" --channel 'SCAN_.*' | wc -l) == 2020 ]] || fail "dump --channel"
+
+echo "== 2b. verify: tags per channel (the stress publisher signs nothing; its commands carry a made-up tag)"
+mkdir -m 700 "$work/keys"
+"$BIN/ssm_keygen" "$work/keys/bench.key"
+[[ $(stat -c %a "$work/keys/bench.key") == 600 ]] || fail "ssm_keygen: the key file is not 0600"
+rc=0; "$BIN/ssm_keygen" "$work/keys/bench.key" 2>"$work/keygen.err" || rc=$?
+[[ $rc == 1 ]] && grep -q "refusing to overwrite" "$work/keygen.err" || fail "ssm_keygen overwrote a key (rc $rc)"
+"$BIN/ssm_logtool" verify "$work/first.lcm" --keys "$work/keys" | tee "$work/first.verify"
+# verify_row CHANNEL MESSAGES VALID UNSIGNED INVALID NOT_SIGNED_TYPE
+verify_row() {
+  awk -v c="$1" -v want="$1 $2 $3 $4 $5 $6" '$1 == c { got = $1 " " $2 " " $3 " " $4 " " $5 " " $6 }
+    END { if (got != want) { print "verify: got \"" got "\", want \"" want "\""; exit 1 } }' "$work/$7.verify" \
+    || fail "verify row $1"
+}
+verify_row SCAN_A 1010 0 1010 0 0 first
+verify_row TRACKS 1010 0 1010 0 0 first
+verify_row OCCLUSION 253 0 253 0 0 first
+verify_row ROBOT_STATE 2525 0 2525 0 0 first
+verify_row ROBOT_CIRCLES 2525 0 2525 0 0 first
+verify_row SSM_COMMAND 101 0 0 101 0 first
+verify_row SSM_STATUS 1010 0 0 0 1010 first
+verify_row FOREIGN 1 0 0 0 1 first
+verify_row total 10002 0 8333 101 1568 first
+"$BIN/ssm_logtool" verify "$work/first.lcm" --keys "$work/keys" --json >"$work/first.verify.json"
+python3 -c 'import json,sys; v=json.load(open(sys.argv[1])); t=v["total"]; assert v["keys"]==1 and t["unsigned"]==8333 and t["invalid"]==101, v' \
+  "$work/first.verify.json" || fail "verify --json"
+cp "$work/keys/bench.key" "$work/keys/shared.key"
+chmod 640 "$work/keys/shared.key"
+rc=0; "$BIN/ssm_logtool" verify "$work/first.lcm" --keys "$work/keys" 2>"$work/verify.err" || rc=$?
+[[ $rc == 2 ]] && grep -q "shared.key' is accessible to its group" "$work/verify.err" \
+  || fail "verify accepted a group-readable key file (rc $rc): $(cat "$work/verify.err")"
+rm "$work/keys/shared.key"
 
 echo "== 3. replay everything at 10x: byte-identical payloads in the same order"
 "$BIN/ssm_logtool" digest "$work/first.lcm" >"$work/first.digest"
@@ -162,6 +200,36 @@ for p in "${parts[@]}"; do "$BIN/ssm_logtool" digest "$p"; done >"$work/second.d
 [[ $(wc -l <"$work/want.digest") == 2022 ]] || fail "expected 2022 selected events"
 cmp "$work/want.digest" "$work/second.digest" || fail "replayed payloads differ from the recorded ones"
 echo "replayed payloads identical: $(wc -l <"$work/second.digest") events in ${#parts[@]} parts"
+
+echo "== 3c. replay --resign at 10x: every signed-type message verifies, with fresh seqs and moved utimes"
+start_logger resigned --exclude HEALTH
+replay_start_us=$(($(date +%s%N) / 1000))
+"$BIN/ssm_replay" "$work/first.lcm" --speed 10 --resign "$work/keys/bench.key" 2>"$work/resign.err"
+stop_logger resigned
+grep -q "re-signed 8434 messages; 0 of a signed type did not decode" "$work/resign.err" \
+  || fail "ssm_replay --resign: $(tail -3 "$work/resign.err")"
+"$BIN/ssm_logtool" verify "$work/resigned.lcm" --keys "$work/keys" | tee "$work/resigned.verify"
+# Kernel UDP drops under load may lose some events; every one that arrived must verify.
+awk '$1 != "channel" && $1 != "keys:" && $1 != "SSM_STATUS" && $1 != "GROUND_TRUTH" && $1 != "HEALTH_SIM" &&
+     $1 != "FOREIGN" && $1 != "FOREIGN_SHORT" && $1 != "total" { n++; if ($2 == 0 || $3 != $2 || $4 != 0 || $5 != 0) bad = bad " " $1 }
+     END { if (bad != "" || n != 7) { print "not all valid:" bad " (" n " signed channels)"; exit 1 } }' "$work/resigned.verify" \
+  || fail "re-signed messages do not all verify"
+first_event=$("$BIN/ssm_logtool" dump "$work/resigned.lcm" | head -1)
+cmd=$("$BIN/ssm_logtool" dump "$work/resigned.lcm" --channel SSM_COMMAND | head -1)
+log_start=$(awk '/^start:/ {print $2}' "$work/first.info")
+python3 - "$cmd" "$first_event" "$replay_start_us" "$log_start" <<'PY' || fail "re-signed SSM_COMMAND: $cmd"
+import json, sys
+e = json.loads(sys.argv[1]); m = e["msg"]; start = int(sys.argv[3]); log_start = int(sys.argv[4])
+t0 = json.loads(sys.argv[2])["msg"]["sent_utime"]  # the replay's first event goes out at its start
+assert m["sender"] == "ssm_monitor", m
+assert m["sender_seq"] > start, ("seq not from the replay's start-up time", m["sender_seq"], start)
+assert abs(m["sent_utime"] - e["utime"]) < 500000, ("sent_utime is not when it was sent", m["sent_utime"], e["utime"])
+# Stamps follow the replay's time map: t0 + (stamp - log start) / speed. The
+# publisher stamped the first command 1700000000000000 (its own made-up time).
+want = t0 + round((1700000000000000 - log_start) / 10)
+assert abs(m["utime"] - want) < 2000, ("utime not moved by the time map", m["utime"], want)
+print("re-signed SSM_COMMAND: sender_seq", m["sender_seq"], "utime", m["utime"], "sent", m["sent_utime"])
+PY
 
 echo "== 4. time seek: replay --start 2 --end 3 equals ssm_logtool cut of the same range; --loop"
 "$BIN/ssm_logtool" cut "$work/first.lcm" --start 2 --end 3 -o "$work/cut.lcm"

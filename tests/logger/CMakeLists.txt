@@ -2,8 +2,11 @@
 find_package(jsoncpp REQUIRED)
 file(GLOB logger_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(logger_tests ${logger_test_sources})
-target_link_libraries(logger_tests PRIVATE ssm_logger_apps ssm_lcmtypes ssm_test_util ssm_warnings GTest::gtest_main
-  JsonCpp::JsonCpp)
+target_link_libraries(logger_tests PRIVATE ssm_logger_apps ssm_keygen_lib ssm_lcmtypes ssm_test_util ssm_warnings
+  GTest::gtest_main JsonCpp::JsonCpp)
+# keygen_test runs the real ssm_keygen too.
+target_compile_definitions(logger_tests PRIVATE SSM_KEYGEN_BIN="$<TARGET_FILE:ssm_keygen>")
+add_dependencies(logger_tests ssm_keygen)
 include(GoogleTest)
 gtest_discover_tests(logger_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

@@ -60,6 +60,15 @@ void expect_members(const Json::Value& v, std::vector<std::string> names) {
   EXPECT_EQ(have, names);
 }
 
+// The authentication trailer of the test messages: unsigned (all-zero tag).
+void expect_trailer(const Json::Value& msg, const std::string& sender, int64_t seq, int64_t sent_utime) {
+  EXPECT_EQ(msg["sender"].asString(), sender);
+  EXPECT_EQ(msg["sender_seq"].asInt64(), seq);
+  EXPECT_EQ(msg["sent_utime"].asInt64(), sent_utime);
+  ASSERT_EQ(msg["auth_tag"].size(), 32u);
+  for (const auto& b : msg["auth_tag"]) EXPECT_EQ(b.asInt(), 0);
+}
+
 template <typename T>
 void expect_floats(const Json::Value& a, const std::vector<T>& want) {
   ASSERT_EQ(a.size(), want.size());
@@ -71,7 +80,8 @@ TEST(LogDump, LaserScan) {
   const Json::Value msg = dump_one(m, "SCAN_A", 1'700'000'000'200'000)["msg"];
   expect_members(msg, {"utime", "device_utime", "scanner_id", "seq", "angle_min_rad", "angle_increment_rad",
                        "range_min_m", "range_max_m", "scan_time_s", "nranges", "ranges_m", "nintensities",
-                       "intensities"});
+                       "intensities", "sender", "sender_seq", "sent_utime", "auth_tag"});
+  expect_trailer(msg, "scanner_driver", 17, 1'700'000'000'123'556);
   EXPECT_EQ(msg["utime"].asInt64(), 1'700'000'000'123'456);
   EXPECT_EQ(msg["device_utime"].asInt64(), 1000 + 5000 * 17);
   EXPECT_EQ(msg["scanner_id"].asString(), "A");
@@ -92,7 +102,9 @@ TEST(LogDump, TrackListWithNestedTracksAnd4x4Covariance) {
   const auto m = ssm::testing::make_track_list(5'000'000, 9, 2);
   const Json::Value msg = dump_one(m, "TRACKS", 5'000'100)["msg"];
   expect_members(msg, {"utime", "tracker_name", "seq", "status", "status_text", "nscans", "scan_ids",
-                       "scan_utimes", "processing_time_us", "ntracks", "tracks"});
+                       "scan_utimes", "processing_time_us", "ntracks", "tracks", "sender", "sender_seq", "sent_utime",
+                       "auth_tag"});
+  expect_trailer(msg, "tracker", 9, 5'000'100);
   EXPECT_EQ(msg["utime"].asInt64(), 5'000'000);
   EXPECT_EQ(msg["tracker_name"].asString(), "legs");
   EXPECT_EQ(msg["seq"].asInt(), 9);
@@ -131,7 +143,9 @@ TEST(LogDump, TrackListWithNestedTracksAnd4x4Covariance) {
 
 TEST(LogDump, OcclusionMapWithPolygons) {
   const Json::Value msg = dump_one(ssm::testing::make_occlusion(77), "OCCLUSION", 78)["msg"];
-  expect_members(msg, {"utime", "tracker_name", "npolygons", "polygons"});
+  expect_members(msg, {"utime", "tracker_name", "npolygons", "polygons", "sender", "sender_seq", "sent_utime",
+                       "auth_tag"});
+  expect_trailer(msg, "tracker", 0, 177);
   EXPECT_EQ(msg["utime"].asInt64(), 77);
   EXPECT_EQ(msg["tracker_name"].asString(), "legs");
   ASSERT_EQ(msg["npolygons"].asInt(), 2);
@@ -153,7 +167,8 @@ TEST(LogDump, RobotState) {
   expect_members(msg, {"utime", "controller_utime", "seq", "tcp_x_m", "tcp_y_m", "tcp_z_m", "tcp_roll_rad",
                        "tcp_pitch_rad", "tcp_yaw_rad", "njoints", "joint_positions", "config_shoulder",
                        "config_elbow", "config_wrist", "wrist_turns", "commanded_speed_m_s", "speed_override",
-                       "motion_state", "last_ack_seq"});
+                       "motion_state", "last_ack_seq", "sender", "sender_seq", "sent_utime", "auth_tag"});
+  expect_trailer(msg, "robot_bridge", 42, 1'700'000'000'000'600);
   EXPECT_EQ(msg["utime"].asInt64(), 1'700'000'000'000'500);
   EXPECT_EQ(msg["controller_utime"].asInt64(), 500);
   EXPECT_EQ(msg["seq"].asInt64(), 42);
@@ -177,7 +192,9 @@ TEST(LogDump, RobotState) {
 
 TEST(LogDump, RobotCircles) {
   const Json::Value msg = dump_one(ssm::testing::make_robot_circles(3), "ROBOT_CIRCLES", 4)["msg"];
-  expect_members(msg, {"utime", "commanded_speed_m_s", "speed_override", "motion_state", "ncircles", "circles"});
+  expect_members(msg, {"utime", "commanded_speed_m_s", "speed_override", "motion_state", "ncircles", "circles",
+                       "sender", "sender_seq", "sent_utime", "auth_tag"});
+  expect_trailer(msg, "robot_bridge", 0, 103);
   EXPECT_EQ(msg["utime"].asInt64(), 3);
   EXPECT_EQ(msg["commanded_speed_m_s"].asDouble(), 0.5);
   EXPECT_EQ(msg["speed_override"].asDouble(), 1.0);
@@ -199,20 +216,24 @@ TEST(LogDump, RobotCircles) {
 TEST(LogDump, CommandWithEscapedStringsAndByteArray) {
   std::string raw;
   const Json::Value msg = dump_one(ssm::testing::make_command(10, 11), "SSM_COMMAND", 12, &raw)["msg"];
-  expect_members(msg, {"utime", "seq", "sender", "op", "speed_limit_m_s", "reason", "object_id", "robot_circle",
-                       "auth_valid", "auth_tag"});
+  expect_members(msg, {"utime", "op", "speed_limit_m_s", "reason", "object_id", "robot_circle", "sender",
+                       "sender_seq", "sent_utime", "auth_tag"});
   EXPECT_EQ(msg["utime"].asInt64(), 10);
-  EXPECT_EQ(msg["seq"].asInt64(), 11);
   EXPECT_EQ(msg["sender"].asString(), "ssm_monitor");
+  EXPECT_EQ(msg["sender_seq"].asInt64(), 11);
+  EXPECT_EQ(msg["sent_utime"].asInt64(), 260);
   EXPECT_EQ(msg["op"].asInt(), 1);
   EXPECT_EQ(msg["speed_limit_m_s"].asDouble(), 0.25);
   EXPECT_EQ(msg["reason"].asString(), "human \"3\" within 1.2 m\n");
   EXPECT_NE(raw.find(R"("reason":"human \"3\" within 1.2 m\n")"), std::string::npos) << raw;
   EXPECT_EQ(msg["object_id"].asInt(), 3);
   EXPECT_EQ(msg["robot_circle"].asString(), "tool");
-  EXPECT_EQ(msg["auth_valid"].asInt(), 1);
   ASSERT_EQ(msg["auth_tag"].size(), 32u);
   for (int i = 0; i < 32; ++i) EXPECT_EQ(msg["auth_tag"][i].asInt(), i * 8 + 7) << i;  // bytes as 0..255
+  // The trailer comes last, in .lcm order (the tag is the encoding's last 32 bytes).
+  EXPECT_NE(raw.find(R"("robot_circle":"tool","sender":"ssm_monitor","sender_seq":11,"sent_utime":260,"auth_tag":[7,15,)"),
+            std::string::npos)
+      << raw;
 }
 
 TEST(LogDump, StatusWithPairsAndNaN) {
@@ -322,7 +343,9 @@ TEST(LogDump, UnknownAndUndecodablePayloadsAreNotGuessed) {
     LogWriter w(dir / "x.lcm");
     w.write("WEIRD", 5, unknown.data(), unknown.size());
     w.write("TINY", 6, unknown.data(), 3);
-    w.write("CUT", 7, scan.data(), scan.size() - 10);  // known fingerprint, short payload
+    // Known fingerprint, short payload: the trailer (sender "scanner_driver" 4 + 15
+    // bytes, two int64, the 32-byte tag: 67) and 10 of the 40 intensity bytes cut off.
+    w.write("CUT", 7, scan.data(), scan.size() - 77);
   }
   const LogReader r(dir / "x.lcm");
   std::ostringstream out;
@@ -340,7 +363,7 @@ TEST(LogDump, UnknownAndUndecodablePayloadsAreNotGuessed) {
   const Json::Value v = parse(line);
   EXPECT_EQ(v["type"].asString(), "ssm.laser_scan_t");
   EXPECT_FALSE(v.isMember("msg"));
-  EXPECT_EQ(v["size"].asUInt64(), scan.size() - 10);
+  EXPECT_EQ(v["size"].asUInt64(), scan.size() - 77);
   EXPECT_EQ(v["error"].asString(), "intensities: 10 elements do not fit in the 30 bytes left at payload offset 122");
 }
 

@@ -17,6 +17,16 @@
 
 namespace ssm::testing {
 
+// The authentication trailer of the signed types (LCM leaves it
+// uninitialized): known values and an all-zero tag, i.e. unsigned.
+template <typename Msg>
+void set_trailer(Msg& m, const std::string& sender, int64_t sender_seq, int64_t sent_utime) {
+  m.sender = sender;
+  m.sender_seq = sender_seq;
+  m.sent_utime = sent_utime;
+  for (auto& b : m.auth_tag) b = 0;
+}
+
 inline laser_scan_t make_scan(int64_t utime, int32_t seq, const std::string& id, int beams = 1081) {
   laser_scan_t m;
   m.utime = utime;
@@ -34,6 +44,7 @@ inline laser_scan_t make_scan(int64_t utime, int32_t seq, const std::string& id,
   m.nintensities = beams;
   m.intensities.resize(beams);
   for (int i = 0; i < beams; ++i) m.intensities[i] = static_cast<float>((i * 7 + seq) % 256);
+  set_trailer(m, "scanner_driver", seq, utime + 100);
   return m;
 }
 
@@ -67,6 +78,7 @@ inline track_list_t make_track_list(int64_t utime, int32_t seq, int ntracks = 3)
   m.processing_time_us = 150 + seq % 50;
   m.ntracks = ntracks;
   for (int i = 0; i < ntracks; ++i) m.tracks.push_back(make_track(i + 1));
+  set_trailer(m, "tracker", seq, utime + 100);
   return m;
 }
 
@@ -85,6 +97,7 @@ inline occlusion_map_t make_occlusion(int64_t utime) {
     }
     m.polygons.push_back(p);
   }
+  set_trailer(m, "tracker", 0, utime + 100);
   return m;
 }
 
@@ -109,6 +122,7 @@ inline robot_state_t make_robot_state(int64_t utime, int64_t seq) {
   m.speed_override = 0.75;
   m.motion_state = robot_state_t::MOTION_RUNNING;
   m.last_ack_seq = seq - 1;
+  set_trailer(m, "robot_bridge", seq, utime + 100);
   return m;
 }
 
@@ -130,20 +144,24 @@ inline robot_circles_t make_robot_circles(int64_t utime) {
     c.radius_m = 0.15;
     m.circles.push_back(c);
   }
+  set_trailer(m, "robot_bridge", 0, utime + 100);
   return m;
 }
 
+// The trailer is filled with known values (sender_seq = seq, sent_utime =
+// utime + 250) and a tag that is a byte pattern, not an HMAC: dump shows it
+// as it is, verify counts it as invalid.
 inline ssm_command_t make_command(int64_t utime, int64_t seq) {
   ssm_command_t m;
   m.utime = utime;
-  m.seq = seq;
-  m.sender = "ssm_monitor";
   m.op = ssm_command_t::OP_SLOW;
   m.speed_limit_m_s = 0.25;
   m.reason = "human \"3\" within 1.2 m\n";  // quotes and a newline: escaping
   m.object_id = 3;
   m.robot_circle = "tool";
-  m.auth_valid = 1;
+  m.sender = "ssm_monitor";
+  m.sender_seq = seq;
+  m.sent_utime = utime + 250;
   for (int i = 0; i < 32; ++i) m.auth_tag[i] = static_cast<uint8_t>(i * 8 + 7);
   return m;
 }

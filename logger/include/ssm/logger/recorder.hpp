@@ -81,7 +81,8 @@ class Recorder {
   std::atomic<bool> rotation_failed_{false};
   RecorderStats reported_;  // what HEALTH has counted so far (main thread)
   uint64_t bytes_at_publish_ = 0;  // for write_mb_s, over the last HEALTH interval
-  core::TimeUs last_publish_us_ = 0;
+  core::TimeUs last_publish_mono_ = 0;  // monotonic time of the last HEALTH
+  bool has_published_ = false;
 };
 
 }  // namespace ssm::logger

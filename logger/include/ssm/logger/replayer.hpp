@@ -1,7 +1,11 @@
 #pragma once
 // ssm_replay's app: publishes a log's events on LCM paced by their
 // timestamps. Seeking is by time through the reader's index (seconds from
-// the log's first event), never by byte position.
+// the log's first event), never by byte position. Pacing runs on the
+// monotonic clock (a wall-clock step never bunches or stalls the replay);
+// the wall clock only stamps re-signed messages (--resign, resign.hpp).
+// Without --resign the recorded bytes go out unchanged: old tags, old
+// sender_seqs, old utimes, which a live cell rejects.
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdint>
@@ -15,6 +19,7 @@
 #include "ssm/logger/channel_filter.hpp"
 #include "ssm/logger/log_reader.hpp"
 #include "ssm/logger/log_select.hpp"
+#include "ssm/logger/resign.hpp"
 
 namespace ssm::logger {
 
@@ -26,6 +31,8 @@ struct ReplayOptions {
   std::vector<std::string> remap;  // "FROM=TO"
   bool loop = false;
   double health_rate_hz = 2.0;
+  // Re-sign every message of a signed type with this key (bench work).
+  std::optional<core::AuthKey> resign_key;
 };
 
 class Replayer {
@@ -34,8 +41,8 @@ class Replayer {
   // bad regex or remap).
   Replayer(lcm::LCM& lcm, const common::Clock& clock, const LogReader& reader, ReplayOptions options);
 
-  // Publishes every event due by now; returns when the next one is due, or
-  // nothing when the replay has finished. With speed 0 it publishes a batch
+  // Publishes every event due by now; returns when the next one is due (on
+  // the monotonic clock, Clock::now_mono), or nothing when the replay has finished. With speed 0 it publishes a batch
   // per call so the caller still gets to check signals.
   std::optional<core::TimeUs> step();
   void publish_health();  // when due
@@ -44,6 +51,8 @@ class Replayer {
   uint64_t published() const { return published_; }
   uint64_t publish_errors() const { return publish_errors_; }
   int loops_done() const { return loops_; }
+  uint64_t resigned() const { return resigned_; }
+  uint64_t resign_errors() const { return resign_errors_; }
 
  private:
   core::TimeUs due_us(std::size_t k) const;
@@ -58,8 +67,11 @@ class Replayer {
   common::HealthReporter health_;
   std::size_t next_ = 0;
   bool started_ = false;
-  int64_t t0_us_ = 0;       // wall time of the first selected event of this pass
-  int64_t base_utime_ = 0;  // its log time
+  core::TimeUs t0_mono_ = 0;   // monotonic time the first selected event of this pass went out
+  core::TimeUs t0_utime_ = 0;  // the same moment on the wall clock (stamps of re-signed messages)
+  core::TimeUs base_utime_ = 0;  // its log time
+  std::optional<Resigner> resigner_;
+  uint64_t resigned_ = 0, resign_errors_ = 0, resigned_reported_ = 0, resign_errors_reported_ = 0;
   uint64_t published_ = 0, publish_errors_ = 0, published_reported_ = 0, errors_reported_ = 0;
   uint64_t published_bytes_ = 0, bytes_reported_ = 0;
   int64_t lag_us_ = 0;  // how late the last event went out against its schedule
