@@ -16,58 +16,64 @@ MonitorApp::MonitorApp(lcm::LCM& lcm, const common::Clock& clock, MonitorSetting
     : lcm_(lcm),
       clock_(clock),
       s_(std::move(settings)),
-      health_(lcm, "ssm_monitor", s_.channels.tracks, s_.health_rate_hz, s_.channels.health) {
-  lcm_.subscribe(s_.channels.tracks, &MonitorApp::on_tracks, this);
-  lcm_.subscribe(s_.channels.robot_circles, &MonitorApp::on_robot, this);
-  if (core::needs_occlusion(s_.decision)) lcm_.subscribe(s_.channels.occlusion, &MonitorApp::on_occlusion, this);
-  const TimeUs now = clock_.now_utime();
-  // Sequence numbers start at the start-up time in us: a restarted monitor
-  // continues above every seq it sent before (it sends far fewer than 1e6
-  // commands per second), so the bridge's replay check never refuses it.
-  seq_ = now;
-  spdlog::info("ssm_monitor: mode {}, tracks '{}', robot '{}', occlusion '{}' (policy {}), sender '{}', "
-               "heartbeat {} ms",
-               core::to_string(s_.decision.mode), s_.channels.tracks, s_.channels.robot_circles,
-               s_.channels.occlusion, core::to_string(s_.decision.occlusion_policy), s_.sender,
-               s_.heartbeat_period_us / 1000);
-  decide_now(now, "init");
+      health_(lcm, "ssm_monitor", s_.channels.tracks, s_.health_rate_hz, s_.channels.health),
+      // Sequence numbers start at the start-up time in us: a restarted monitor
+      // continues above every seq it sent before (it sends far fewer than 1e6
+      // commands per second), so the bridge's replay check never refuses it.
+      signer_(s_.sender, s_.key, clock_.now_utime()),
+      tracks_in_(s_.channels.tracks, s_.tracks_auth, &health_, "tracks_"),
+      robot_in_(s_.channels.robot_circles, s_.robot_auth, &health_, "robot_"),
+      occlusion_in_(s_.channels.occlusion, s_.occlusion_auth, &health_, "occlusion_") {
+  subscriptions_.push_back(lcm_.subscribe(s_.channels.tracks, &MonitorApp::on_tracks, this));
+  subscriptions_.push_back(lcm_.subscribe(s_.channels.robot_circles, &MonitorApp::on_robot, this));
+  if (core::needs_occlusion(s_.decision))
+    subscriptions_.push_back(lcm_.subscribe(s_.channels.occlusion, &MonitorApp::on_occlusion, this));
+  spdlog::info("ssm_monitor: mode {}, tracks '{}' from '{}', robot '{}' from '{}', occlusion '{}' from '{}' "
+               "(policy {}), sender '{}', heartbeat {} ms",
+               core::to_string(s_.decision.mode), s_.channels.tracks, s_.tracks_auth.sender,
+               s_.channels.robot_circles, s_.robot_auth.sender, s_.channels.occlusion, s_.occlusion_auth.sender,
+               core::to_string(s_.decision.occlusion_policy), s_.sender, s_.heartbeat_period_us / 1000);
+  decide_now("init");
+}
+
+MonitorApp::~MonitorApp() {
+  for (lcm::Subscription* sub : subscriptions_) lcm_.unsubscribe(sub);
 }
 
 // ---------------------------------------------------------------- main loop
 
 void MonitorApp::spin_once(int max_wait_ms) {
-  const TimeUs now = clock_.now_utime();
-  if (lcm_.handleTimeout(wait_ms(now, max_wait_ms)) > 0) {
+  if (lcm_.handleTimeout(wait_ms(clock_.now_mono(), max_wait_ms)) > 0) {
     // Drain what is queued (bounded, so the timers still run).
     for (int i = 0; i < 64 && lcm_.handleTimeout(0) > 0; ++i) {}
   }
   tick();
 }
 
-int MonitorApp::wait_ms(TimeUs now, int max_wait_ms) const {
-  TimeUs next = std::min(last_decision_us_ + s_.decision_period_us, next_heartbeat_us_);
-  const TimeUs wait_us = std::clamp<TimeUs>(next - now, 0, static_cast<TimeUs>(max_wait_ms) * 1000);
+int MonitorApp::wait_ms(TimeUs now_mono, int max_wait_ms) const {
+  TimeUs next = std::min(last_decision_mono_ + s_.decision_period_us, next_heartbeat_mono_);
+  const TimeUs wait_us = std::clamp<TimeUs>(next - now_mono, 0, static_cast<TimeUs>(max_wait_ms) * 1000);
   return static_cast<int>((wait_us + 999) / 1000);
 }
 
 void MonitorApp::tick() {
-  const TimeUs now = clock_.now_utime();
-  if (now - last_decision_us_ >= s_.decision_period_us) decide_now(now, "timer");
-  if (last_tick_us_ != 0) tick_gap_max_us_ = std::max(tick_gap_max_us_, now - last_tick_us_);
-  last_tick_us_ = now;
-  if (now >= next_heartbeat_us_) {
-    heartbeat_late_max_us_ = std::max(heartbeat_late_max_us_, now - next_heartbeat_us_);
+  if (clock_.now_mono() - last_decision_mono_ >= s_.decision_period_us) decide_now("timer");
+  const TimeUs now = clock_.now_mono();
+  if (last_tick_mono_ != 0) tick_gap_max_us_ = std::max(tick_gap_max_us_, now - last_tick_mono_);
+  last_tick_mono_ = now;
+  if (now >= next_heartbeat_mono_) {
+    heartbeat_late_max_us_ = std::max(heartbeat_late_max_us_, now - next_heartbeat_mono_);
     health_.count("heartbeats");
-    publish_command(now);
+    publish_command(clock_.now_utime(), now);
   }
   update_health(now);
 }
 
-bool MonitorApp::log_allowed(const std::string& key, TimeUs now) {
-  auto [it, inserted] = last_log_us_.try_emplace(key, now);
+bool MonitorApp::log_allowed(const std::string& key, TimeUs now_mono) {
+  auto [it, inserted] = last_log_mono_.try_emplace(key, now_mono);
   if (inserted) return true;
-  if (now - it->second < 1'000'000) return false;
-  it->second = now;
+  if (now_mono - it->second < 1'000'000) return false;
+  it->second = now_mono;
   return true;
 }
 
@@ -82,83 +88,123 @@ bool decode(const lcm::ReceiveBuffer* rbuf, Msg& msg) {
 
 }  // namespace
 
+template <typename Msg>
+std::optional<core::TimeUs> MonitorApp::admit(common::SignedInput& in, const lcm::ReceiveBuffer* rbuf,
+                                              const Msg& msg) {
+  const TimeUs now_utime = clock_.now_utime(), now_mono = clock_.now_mono();
+  if (!in.accept(rbuf->data, rbuf->data_size, msg, now_utime, now_mono)) {
+    decide_now("rogue");  // STOP at once, not at the next timer
+    return std::nullopt;
+  }
+  // Age at arrival from the two epoch clocks, corrected by the sender's skew
+  // estimate; from here on the data ages on the monotonic clock.
+  const core::DurationUs age_at_arrival_us = now_utime - in.to_local(msg.utime, now_mono);
+  return now_mono - age_at_arrival_us;
+}
+
 void MonitorApp::on_tracks(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  const TimeUs now = clock_.now_utime();
   ssm::track_list_t msg;
   if (!decode(rbuf, msg)) {
     health_.count("decode_errors");
-    if (log_allowed("decode_tracks", now))
+    if (log_allowed("decode_tracks", clock_.now_mono()))
       spdlog::warn("{}: cannot decode track_list_t ({} bytes): ignored, the old tracks age", channel,
                    rbuf->data_size);
     return;
   }
   health_.count("tracks_received");
-  if (tracks_ && msg.utime < tracks_->utime) {
+  const auto mono_utime = admit(tracks_in_, rbuf, msg);
+  if (!mono_utime) return;
+  if (tracks_ && *mono_utime < tracks_->utime) {
     health_.count("tracks_out_of_order");
     return;  // keep the newer frame; an old one must not make the data look fresher or different
   }
   tracks_ = from_lcm(msg);
-  decide_now(now, "tracks");
+  tracks_->utime = *mono_utime;
+  decide_now("tracks");
 }
 
 void MonitorApp::on_robot(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  const TimeUs now = clock_.now_utime();
   ssm::robot_circles_t msg;
   if (!decode(rbuf, msg)) {
     health_.count("decode_errors");
-    if (log_allowed("decode_robot", now))
+    if (log_allowed("decode_robot", clock_.now_mono()))
       spdlog::warn("{}: cannot decode robot_circles_t ({} bytes): ignored", channel, rbuf->data_size);
     return;
   }
   health_.count("robot_received");
-  if (robot_ && msg.utime < robot_->utime) {
+  const auto mono_utime = admit(robot_in_, rbuf, msg);
+  if (!mono_utime) return;
+  if (robot_ && *mono_utime < robot_->utime) {
     health_.count("robot_out_of_order");
     return;
   }
   robot_ = from_lcm(msg);
-  decide_now(now, "robot");
+  robot_->utime = *mono_utime;
+  decide_now("robot");
 }
 
 void MonitorApp::on_occlusion(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  const TimeUs now = clock_.now_utime();
   ssm::occlusion_map_t msg;
   if (!decode(rbuf, msg)) {
     health_.count("decode_errors");
-    if (log_allowed("decode_occlusion", now))
+    if (log_allowed("decode_occlusion", clock_.now_mono()))
       spdlog::warn("{}: cannot decode occlusion_map_t ({} bytes): ignored", channel, rbuf->data_size);
     return;
   }
   health_.count("occlusion_received");
-  if (occlusion_ && msg.utime < occlusion_->utime) {
+  const auto mono_utime = admit(occlusion_in_, rbuf, msg);
+  if (!mono_utime) return;
+  if (occlusion_ && *mono_utime < occlusion_->utime) {
     health_.count("occlusion_out_of_order");
     return;
   }
   occlusion_ = from_lcm(msg);
-  decide_now(now, "occlusion");
+  occlusion_->utime = *mono_utime;
+  decide_now("occlusion");
 }
 
 // ---------------------------------------------------------------- decision and outputs
 
-void MonitorApp::decide_now(TimeUs now, const char* trigger) {
+void MonitorApp::collect_channel_faults(TimeUs now_mono) {
+  channel_faults_.clear();
+  rogue_inputs_.clear();
+  const core::DurationUs hold_us = core::s_to_us(s_.decision.hold_time_s);
+  common::SignedInput* inputs[] = {&tracks_in_, &robot_in_, &occlusion_in_};
+  for (common::SignedInput* in : inputs) {
+    if (in == &occlusion_in_ && !core::needs_occlusion(s_.decision)) continue;
+    if (in->rogue(now_mono, hold_us)) {
+      channel_faults_.push_back(in->rogue_reason());
+      rogue_inputs_ += (rogue_inputs_.empty() ? "" : ",") + in->channel();
+    } else if (auto skew = in->skew_fault(now_mono)) {
+      channel_faults_.push_back(*skew);
+    }
+  }
+}
+
+void MonitorApp::decide_now(const char* trigger) {
+  const TimeUs now = clock_.now_mono();
+  collect_channel_faults(now);
   const core::MonitorInputs in{tracks_ ? &*tracks_ : nullptr, robot_ ? &*robot_ : nullptr,
-                               occlusion_ ? &*occlusion_ : nullptr};
+                               occlusion_ ? &*occlusion_ : nullptr, channel_faults_};
   const auto t0 = std::chrono::steady_clock::now();
   state_ = core::decide(s_.decision, in, now, state_, decision_);
   const auto ns =
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
   decision_time_max_ns_ = std::max<std::int64_t>(decision_time_max_ns_, ns);
   ++decisions_;
-  last_decision_us_ = now;
+  last_decision_mono_ = now;
   health_.count("decisions");
 
   // Outputs first, then the log line: a write to the log file must not delay a command.
+  const TimeUs now_utime = clock_.now_utime();
   const bool changed = !command_sent_ || !(decision_.command == sent_);
   if (changed) {
     health_.count("command_changes");
-    publish_command(now);
+    publish_command(now_utime, now);
   }
   if (s_.publish_status) {
-    const ssm::ssm_status_t st = to_lcm(decision_, s_.decision.mode, now);
+    ssm::ssm_status_t st = to_lcm(decision_, s_.decision.mode, now_utime);
+    st.rogue_inputs = rogue_inputs_;
     lcm_.publish(s_.channels.status, &st);
   }
   if (changed) {
@@ -169,25 +215,24 @@ void MonitorApp::decide_now(TimeUs now, const char* trigger) {
   }
 }
 
-void MonitorApp::publish_command(TimeUs now) {
+void MonitorApp::publish_command(TimeUs now_utime, TimeUs now_mono) {
   core::CommandFields c;
-  c.utime = now;
-  c.seq = ++seq_;
+  c.utime = now_utime;
   c.sender = s_.sender;
   c.op = decision_.command.op;
   c.speed_limit_m_s = c.op == core::CommandOp::kSlow ? decision_.command.limit_m_s : 0.0;
   c.reason = decision_.reason;
   c.object_id = decision_.object_id;
   c.robot_circle = decision_.robot_circle;
-  const core::AuthTag tag = core::sign_command(c, s_.key);
-  const ssm::ssm_command_t msg = common::encode_command(c, tag);
-  lcm_.publish(s_.channels.command, &msg);
+  ssm::ssm_command_t msg = common::encode_command(c);
+  signer_.publish(lcm_, s_.channels.command, msg, now_utime);
+  c.seq = msg.sender_seq;
   last_command_ = std::move(c);
   sent_ = decision_.command;
   command_sent_ = true;
   ++commands_published_;
   health_.count("commands_published");
-  next_heartbeat_us_ = now + s_.heartbeat_period_us;
+  next_heartbeat_mono_ = now_mono + s_.heartbeat_period_us;
 }
 
 void MonitorApp::publish_shutdown_stop() {
@@ -195,10 +240,15 @@ void MonitorApp::publish_shutdown_stop() {
   decision_.reason = "stop: ssm_monitor shutting down";
   decision_.object_id = -1;
   decision_.robot_circle.clear();
-  publish_command(clock_.now_utime());
+  publish_command(clock_.now_utime(), clock_.now_mono());
 }
 
 void MonitorApp::update_health(TimeUs now) {
+  tracks_in_.report(health_, now);
+  robot_in_.report(health_, now);
+  if (core::needs_occlusion(s_.decision)) occlusion_in_.report(health_, now);
+  health_.set("rogue_inputs", static_cast<double>(std::count(rogue_inputs_.begin(), rogue_inputs_.end(), ',') +
+                                                  (rogue_inputs_.empty() ? 0 : 1)));
   const auto& a = decision_.ages;
   health_.set("tracks_age_s", a.tracks_s);
   health_.set("robot_age_s", a.robot_s);
@@ -214,7 +264,8 @@ void MonitorApp::update_health(TimeUs now) {
     health_.set_level(ssm::health_t::LEVEL_OK, core::to_string(decision_.command.op));
   health_.set("heartbeat_late_max_ms", core::us_to_s(heartbeat_late_max_us_) * 1e3);
   health_.set("loop_gap_max_ms", core::us_to_s(tick_gap_max_us_) * 1e3);
-  if (health_.maybe_publish(now)) {
+  if (!rogue_inputs_.empty()) health_.set_level(ssm::health_t::LEVEL_ERROR, decision_.reason);
+  if (health_.maybe_publish(clock_)) {
     decision_time_max_ns_ = 0;
     heartbeat_late_max_us_ = tick_gap_max_us_ = 0;
   }

@@ -10,10 +10,12 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "ssm/common/clock.hpp"
 #include "ssm/common/health.hpp"
-#include "ssm/core/command_auth.hpp"
+#include "ssm/common/signed_channel.hpp"
+#include "ssm/core/command_gate.hpp"
 #include "ssm/core/monitor_decision.hpp"
 #include "ssm_monitor/monitor_settings.hpp"
 
@@ -23,6 +25,7 @@ class MonitorApp {
  public:
   // Decides once (STOP: no input yet) and publishes that STOP at once.
   MonitorApp(lcm::LCM& lcm, const common::Clock& clock, MonitorSettings settings);
+  ~MonitorApp();  // unsubscribes: LCM must not call into a destroyed app
   MonitorApp(const MonitorApp&) = delete;
   MonitorApp& operator=(const MonitorApp&) = delete;
 
@@ -41,6 +44,8 @@ class MonitorApp {
   std::int64_t commands_published() const { return commands_published_; }
   std::int64_t decisions() const { return decisions_; }
   common::HealthReporter& health() { return health_; }
+  // Channels under attack at the last decision, comma-separated ("" when none).
+  const std::string& rogue_inputs() const { return rogue_inputs_; }
   const MonitorSettings& settings() const { return s_; }
 
  private:
@@ -48,17 +53,29 @@ class MonitorApp {
   void on_tracks(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void on_robot(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void on_occlusion(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  // Authenticates a decoded input; on acceptance returns its utime on the
+  // monotonic timeline (docs/time.md). A rejection decides at once (STOP).
+  template <typename Msg>
+  std::optional<TimeUs> admit(common::SignedInput& in, const lcm::ReceiveBuffer* rbuf, const Msg& msg);
+  // Channel faults (rogue, clock skew) at now_mono into channel_faults_ / rogue_inputs_.
+  void collect_channel_faults(TimeUs now_mono);
   // Decides now; publishes the command when op or limit changed, and the status.
-  void decide_now(TimeUs now, const char* trigger);
-  void publish_command(TimeUs now);
-  void update_health(TimeUs now);
-  int wait_ms(TimeUs now, int max_wait_ms) const;
-  bool log_allowed(const std::string& key, TimeUs now);
+  // Every interval is on the monotonic clock; utime stamps the outputs.
+  void decide_now(const char* trigger);
+  void publish_command(TimeUs now_utime, TimeUs now_mono);
+  void update_health(TimeUs now_mono);
+  int wait_ms(TimeUs now_mono, int max_wait_ms) const;
+  bool log_allowed(const std::string& key, TimeUs now_mono);
 
   lcm::LCM& lcm_;
   const common::Clock& clock_;
   MonitorSettings s_;
   common::HealthReporter health_;
+  std::vector<lcm::Subscription*> subscriptions_;
+  common::MessageSigner signer_;
+  common::SignedInput tracks_in_, robot_in_, occlusion_in_;
+  std::vector<std::string> channel_faults_;
+  std::string rogue_inputs_;
 
   std::optional<core::TracksInput> tracks_;
   std::optional<core::RobotInput> robot_;
@@ -67,19 +84,18 @@ class MonitorApp {
   core::MonitorState state_;
   core::Decision decision_;
   std::string last_reason_logged_;
-  TimeUs last_decision_us_ = 0;
-  TimeUs next_heartbeat_us_ = 0;
-  std::int64_t seq_ = 0;
+  TimeUs last_decision_mono_ = 0;
+  TimeUs next_heartbeat_mono_ = 0;
   core::CommandFields last_command_;
   core::SpeedDecision sent_;         // op and limit of the last command published
   bool command_sent_ = false;
   std::int64_t commands_published_ = 0;
   std::int64_t decisions_ = 0;
   std::int64_t decision_time_max_ns_ = 0;
-  TimeUs last_tick_us_ = 0;
+  TimeUs last_tick_mono_ = 0;
   core::DurationUs tick_gap_max_us_ = 0;        // longest time between loop turns (HEALTH)
   core::DurationUs heartbeat_late_max_us_ = 0;  // heartbeat published this late at most (HEALTH)
-  std::map<std::string, TimeUs> last_log_us_;
+  std::map<std::string, TimeUs> last_log_mono_;
 };
 
 }  // namespace ssm::monitor

@@ -1,5 +1,9 @@
 #include "ssm_monitor/monitor_settings.hpp"
 
+#include "ssm/common/auth_config.hpp"
+#include "ssm/core/key_file.hpp"
+#include "ssm/core/monitor_failsafe.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,7 +12,7 @@ namespace ssm::monitor {
 namespace {
 
 const std::vector<std::string>& process_keys() {
-  static const std::vector<std::string> keys = {"key_file",       "sender",         "channels",
+  static const std::vector<std::string> keys = {"key_file",       "sender",         "channels", "inputs", "auth",
                                                 "heartbeat_hz",   "decision_period_s",
                                                 "health_rate_hz", "publish_status"};
   return keys;
@@ -18,6 +22,42 @@ void read_channel(const config::Reader& c, const char* key, std::string& out) {
   if (!c.has(key)) return;  // default channel name
   out = c.text(key);
   if (out.empty()) c.problem(key, "must not be empty");
+}
+
+// inputs: {tracks: {sender, key_files}, robot_circles: {...}, occlusion: {...}}
+// auth: {max_age_s, max_future_s, max_clock_skew_s}: shared by the inputs.
+void read_input_auths(const config::Reader& r, const std::filesystem::path& file, MonitorSettings& s) {
+  const config::Reader a = r.child("auth");
+  common::InputAuth window;
+  if (a.valid()) {
+    a.reject_unknown({"max_age_s", "max_future_s", "max_clock_skew_s", "skew_window_s"});
+    const double age = a.number("max_age_s"), future = a.number("max_future_s"), skew = a.number("max_clock_skew_s");
+    const double skew_window = a.number_or("skew_window_s", 2.0);
+    a.require_range("max_age_s", age, 0.01, 3600.0);
+    a.require_range("max_future_s", future, 0.0, 60.0);
+    a.require_range("max_clock_skew_s", skew, 0.0, 60.0);
+    a.require_range("skew_window_s", skew_window, 0.1, 60.0);
+    if (std::isfinite(age) && std::isfinite(future) && std::isfinite(skew) && std::isfinite(skew_window)) {
+      window.max_age_us = core::s_to_us(age);
+      window.max_future_us = core::s_to_us(future);
+      window.max_clock_skew_us = core::s_to_us(skew);
+      window.skew_window_us = core::s_to_us(skew_window);
+    }
+  }
+  const config::Reader in = r.child("inputs");
+  if (!in.valid()) return;
+  in.reject_unknown({"tracks", "robot_circles", "occlusion"});
+  const auto read_one = [&](const char* key, common::InputAuth& out, bool required) {
+    if (!required && !in.has(key)) return;
+    out = common::read_input_auth(in.child(key), file);
+    out.max_age_us = window.max_age_us;
+    out.max_future_us = window.max_future_us;
+    out.max_clock_skew_us = window.max_clock_skew_us;
+    out.skew_window_us = window.skew_window_us;
+  };
+  read_one("tracks", s.tracks_auth, true);
+  read_one("robot_circles", s.robot_auth, true);
+  read_one("occlusion", s.occlusion_auth, core::needs_occlusion(s.decision));
 }
 
 }  // namespace
@@ -51,6 +91,7 @@ MonitorSettings read_monitor_settings(const YAML::Node& root, const std::filesys
     }
     s.sender = r.text_or("sender", "ssm_monitor");
     if (s.sender.empty()) r.problem("sender", "must not be empty");
+    read_input_auths(r, file, s);
 
     if (r.has("channels")) {
       const config::Reader c = r.child("channels");

@@ -5,7 +5,8 @@
 #include <filesystem>
 #include <string>
 
-#include "ssm/core/command_auth.hpp"
+#include "ssm/common/signed_channel.hpp"
+#include "ssm/core/message_auth.hpp"
 #include "ssm/core/config.hpp"
 #include "ssm/core/monitor_config.hpp"
 #include "ssm/core/time.hpp"
@@ -28,6 +29,9 @@ struct MonitorSettings {
   std::filesystem::path key_file;
   core::AuthKey key{};
   std::string sender = "ssm_monitor";     // ssm_command_t.sender, the bridge's monitor_sender
+  // The one accepted sender and key files of each input, with the age window
+  // and clock-skew bound of `auth:` (docs/authentication.md, docs/time.md).
+  common::InputAuth tracks_auth, robot_auth, occlusion_auth;
   core::DurationUs heartbeat_period_us = 50'000;   // 20 Hz
   core::DurationUs decision_period_us = 10'000;    // timer decisions between inputs (staleness)
   double health_rate_hz = 2.0;

@@ -44,8 +44,18 @@ ssm_monitor:
     human_mass_kg: 5.0
     stiffness_n_m: 250000
     robot_mass_kg: 20.0
-  key_file: ../keys/demo_cell.key
+  key_file: ../keys/demo_cell.key   # signs SSM_COMMAND (owner-only: chmod 600)
   sender: ssm_monitor          # the bridge's monitor_sender
+  # Authenticated inputs (docs/authentication.md): the one sender each channel
+  # accepts and its key files (two during a key changeover).
+  inputs:
+    tracks: {sender: tracker, key_files: [../keys/demo_cell.key]}
+    robot_circles: {sender: robot_bridge, key_files: [../keys/demo_cell.key]}
+    occlusion: {sender: tracker, key_files: [../keys/demo_cell.key]}
+  auth:
+    max_age_s: 2.0             # a utime older than this is rejected (an old log replayed); staleness is the timeouts' job
+    max_future_s: 0.2          # ... or newer than now + 0.2 s
+    max_clock_skew_s: 0.05     # a sender's clock ahead by more: STOP "clock skew" (docs/time.md)
   heartbeat_hz: 20
   decision_period_s: 0.01      # timer decisions between inputs (staleness, end of hold)
   health_rate_hz: 2

@@ -76,6 +76,7 @@ bool needs_occlusion(const MonitorConfig& cfg) { return cfg.occlusion_policy != 
 std::optional<std::string> failsafe_reason(const MonitorConfig& cfg, const MonitorInputs& in,
                                            TimeUs now_us) {
   if (const std::string bad = validate(cfg); !bad.empty()) return "invalid config: " + bad;
+  if (!in.channel_faults.empty()) return in.channel_faults.front();
   if (!in.tracks) return std::string("start-up: no tracks received yet");
   if (!in.robot) return std::string("start-up: no robot circles received yet");
   if (needs_occlusion(cfg) && !in.occlusion) return std::string("start-up: no occlusion map received yet");

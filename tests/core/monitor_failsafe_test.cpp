@@ -36,6 +36,18 @@ void expect_stop(F spoil, const std::string& needle, OcclusionPolicy policy = Oc
 }
 }  // namespace
 
+TEST(MonitorFailsafe, ARogueOrSkewedChannelStopsWithItsReasonFirst) {
+  // Fresh, healthy, clear inputs: only the channel fault stops, and it is named
+  // before anything else (here also a tracker fault).
+  expect_stop([](Harness& h, TimeUs) { h.channel_faults = {"stop: rogue input on TRACKS: 3 rejected"}; },
+              "rogue input on TRACKS");
+  expect_stop(
+      [](Harness& h, TimeUs) {
+        h.channel_faults = {"stop: clock skew: sender 'tracker' on TRACKS is 0.300 s ahead", "stop: rogue input on X"};
+        h.tracks.status = TrackerStatus::kFault;
+      },
+      "clock skew: sender 'tracker'");
+}
 TEST(MonitorFailsafe, StaleTracks) {
   expect_stop([](Harness& h, TimeUs at) { h.tracks.utime = at - 310'000; }, "tracks stale");
 }

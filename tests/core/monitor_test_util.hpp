@@ -61,11 +61,12 @@ struct Harness {
   MonitorState state;
   Decision out;
   TimeUs now = kT0;
+  std::vector<std::string> channel_faults;  // rogue traffic / clock skew found by the process
 
   const Decision& step(TimeUs at, bool refresh = true) {
     now = at;
     if (refresh) tracks.utime = robot.utime = occlusion.utime = at;
-    MonitorInputs in{&tracks, &robot, &occlusion};
+    MonitorInputs in{&tracks, &robot, &occlusion, channel_faults};
     state = decide(cfg, in, now, state, out);
     return out;
   }

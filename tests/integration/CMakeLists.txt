@@ -7,3 +7,6 @@ endforeach()
 ssm_add_integration_test(integration.test_trial_nist_static ${CMAKE_CURRENT_SOURCE_DIR}/test_trial_nist.sh static legs)
 ssm_add_integration_test(integration.test_trial_nist_directional ${CMAKE_CURRENT_SOURCE_DIR}/test_trial_nist.sh directional legs)
 ssm_add_integration_test(integration.test_trial_nist_pcl ${CMAKE_CURRENT_SOURCE_DIR}/test_trial_nist.sh dynamic pcl)
+# An outsider forging safety inputs (tests/integration/test_rogue_inputs.sh).
+add_executable(rogue_publisher rogue_publisher.cpp)
+target_link_libraries(rogue_publisher PRIVATE ssm_common ssm_core ssm_lcmtypes PkgConfig::LCM CLI11::CLI11 ssm_warnings)

@@ -7,4 +7,4 @@ gtest_discover_tests(ssm_monitor_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 
 
 # Used by tests/integration/test_monitor_process.sh.
 add_executable(monitor_feed monitor_feed.cpp)
-target_link_libraries(monitor_feed PRIVATE ssm_core ssm_lcmtypes PkgConfig::LCM CLI11::CLI11 ssm_warnings)
+target_link_libraries(monitor_feed PRIVATE ssm_common ssm_core ssm_lcmtypes PkgConfig::LCM CLI11::CLI11 ssm_warnings)

@@ -16,6 +16,7 @@
 #include "ssm/health_t.hpp"
 #include "common/auth_test_util.hpp"
 #include "ssm/common/command_codec.hpp"
+#include "ssm/common/signed_channel.hpp"
 #include "ssm_monitor/lcm_convert.hpp"
 #include "ssm_monitor/monitor_app.hpp"
 #include "monitor_messages.hpp"
@@ -35,6 +36,15 @@ MonitorSettings test_settings() {
   s.decision = core::testing::worked_example_config();
   s.key = test_key();
   s.sender = "ssm_monitor";
+  common::InputAuth a;
+  a.keys = {test_key()};
+  a.max_age_us = 2'000'000;
+  a.max_future_us = 200'000;
+  a.max_clock_skew_us = 50'000;
+  a.sender = "tracker";
+  s.tracks_auth = s.occlusion_auth = a;
+  a.sender = "robot_bridge";
+  s.robot_auth = a;
   return s;
 }
 
@@ -56,6 +66,9 @@ class MonitorAppTest : public ::testing::Test {
   lcm::LCM lcm{"memq://"};
   common::ManualClock clock;
   Received rx;
+  // The cell's real publishers, signing with the cell key.
+  common::MessageSigner tracker{"tracker", test_key(), 1000};
+  common::MessageSigner bridge{"robot_bridge", test_key(), 1000};
 
   void SetUp() override {
     ASSERT_TRUE(lcm.good());
@@ -69,8 +82,8 @@ class MonitorAppTest : public ::testing::Test {
     while (lcm.handleTimeout(0) > 0) {}
   }
   void publish_robot(TimeUs utime, double speed_m_s = 0.5) {
-    const ssm::robot_circles_t m = test::still_tool(utime, speed_m_s);
-    lcm.publish("ROBOT_CIRCLES", &m);
+    ssm::robot_circles_t m = test::still_tool(utime, speed_m_s);
+    bridge.publish(lcm, "ROBOT_CIRCLES", m, now());
   }
   // One track at (x, 0) (none when x < 0), radius 0.2, no covariance.
   void publish_tracks(TimeUs utime, double x_m, int8_t status = ssm::track_list_t::STATUS_OK,
@@ -83,7 +96,7 @@ class MonitorAppTest : public ::testing::Test {
     if (x_m >= 0) m.tracks.push_back(test::confirmed_person(7, x_m, 0.2));
     m.ntracks = static_cast<int32_t>(m.tracks.size());
     m.nscans = 0;
-    lcm.publish(channel, &m);
+    tracker.publish(lcm, channel, m, now());
   }
   // Fresh inputs at the clock's time, then one spin.
   void step(MonitorApp& app, double x_m, TimeUs advance_us = 0) {
@@ -105,9 +118,13 @@ class MonitorAppTest : public ::testing::Test {
   }
 };
 
-bool verifies(const ssm::ssm_command_t& m, const core::AuthKey& key) {
-  const common::DecodedCommand d = common::decode_command(m);
-  return d.tag && core::tag_matches(d.fields, *d.tag, key);
+// LCM's encoding is deterministic: re-encoding what was received gives the bytes that were signed.
+template <typename Msg>
+bool verifies(const Msg& m, const core::AuthKey& key) {
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  const core::AuthKey keys[] = {key};
+  return common::check_bytes(bytes.data(), bytes.size(), keys) == core::TagCheck::kValid;
 }
 
 TEST_F(MonitorAppTest, StopsAtStartUpUntilEveryInputIsHealthy) {
@@ -235,10 +252,9 @@ TEST_F(MonitorAppTest, EveryCommandIsSignedWithIncreasingSeq) {
   ASSERT_GT(rx.commands.size(), 20u);
   for (std::size_t i = 0; i < rx.commands.size(); ++i) {
     const auto& m = rx.commands[i];
-    EXPECT_EQ(m.auth_valid, 1);
     EXPECT_TRUE(verifies(m, test_key())) << "command " << i;
     if (i > 0) {
-      EXPECT_GT(m.seq, rx.commands[i - 1].seq);
+      EXPECT_GT(m.sender_seq, rx.commands[i - 1].sender_seq);
     }
     EXPECT_LE(m.utime, now());
   }
@@ -251,11 +267,11 @@ TEST_F(MonitorAppTest, EveryCommandIsSignedWithIncreasingSeq) {
   other[0] ^= 1;
   EXPECT_FALSE(verifies(rx.commands.back(), other));
   // A restarted monitor continues above the old sequence numbers.
-  const std::int64_t last_seq = rx.commands.back().seq;
+  const std::int64_t last_seq = rx.commands.back().sender_seq;
   clock.advance_us(1000);
   MonitorApp restarted(lcm, clock, test_settings());
   while (lcm.handleTimeout(0) > 0) {}
-  EXPECT_GT(rx.commands.back().seq, last_seq);
+  EXPECT_GT(rx.commands.back().sender_seq, last_seq);
 }
 
 TEST_F(MonitorAppTest, HeartbeatAt20HzWithoutChanges) {
@@ -312,7 +328,7 @@ TEST_F(MonitorAppTest, OcclusionPolicyNeedsTheMapAtStartUp) {
   p.npoints = 4;
   occ.polygons.push_back(p);
   occ.npolygons = 1;
-  lcm.publish("OCCLUSION", &occ);
+  tracker.publish(lcm, "OCCLUSION", occ, now());
   drain(app);
   EXPECT_EQ(app.decision().target.op, CommandOp::kStop);
   EXPECT_EQ(app.decision().object_id, -1);
@@ -348,10 +364,175 @@ TEST_F(MonitorAppTest, NaNInATrackStops) {
   t.x_m = std::numeric_limits<double>::quiet_NaN();
   m.tracks.push_back(t);
   m.ntracks = 1;
-  lcm.publish("TRACKS", &m);
+  tracker.publish(lcm, "TRACKS", m, now());
   drain(app);
   EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
   EXPECT_NE(last_command().reason.find("non-finite value in track 3"), std::string::npos) << last_command().reason;
+}
+
+
+// ---------------------------------------------------------------- authenticated inputs
+
+// "Nobody here": status OK, no tracks, stamped `ahead_us` in the future.
+ssm::track_list_t nobody_here(TimeUs utime) {
+  ssm::track_list_t m{};
+  m.utime = utime;
+  m.tracker_name = "legs";
+  m.status = ssm::track_list_t::STATUS_OK;
+  return m;
+}
+
+// The attack this was built against: a person stands 1.5 m away (STOP), and
+// another host publishes "nobody here" stamped 30 ms ahead, unsigned, forged
+// (signed with another key) and validly signed under another sender's name.
+// None of it replaces the real tracks; each keeps the robot stopped with a
+// reason naming TRACKS, SSM_STATUS names the channel, HEALTH counts the reason.
+TEST_F(MonitorAppTest, RogueTracksNeverReplaceTheRealOnesAndStopNamingTheChannel) {
+  MonitorApp app(lcm, clock, test_settings());
+  reach_run(app);
+  run_for(app, 1.5, 0.2);
+  ASSERT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);  // S 2.15 m > D
+
+  core::AuthKey wrong = test_key();
+  wrong[5] ^= 0x40;
+  common::MessageSigner forger{"tracker", wrong, 1LL << 60};
+  common::MessageSigner second_tracker{"tracker_pcl", test_key(), 1LL << 60};
+  for (int i = 0; i < 3; ++i) {
+    clock.advance_us(5'000);
+    ssm::track_list_t m = nobody_here(now() + 30'000);
+    m.sender = "tracker";
+    m.sender_seq = 1LL << 61;
+    lcm.publish("TRACKS", &m);  // unsigned
+    forger.publish(lcm, "TRACKS", m, now());
+    second_tracker.publish(lcm, "TRACKS", m, now());
+    drain(app);
+  }
+  EXPECT_EQ(app.health().counter("tracks_rejected_unsigned"), 3.0);
+  EXPECT_EQ(app.health().counter("tracks_rejected_bad_tag"), 3.0);
+  EXPECT_EQ(app.health().counter("tracks_rejected_unknown_sender"), 3.0);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  EXPECT_NE(app.decision().reason.find("rogue input on TRACKS"), std::string::npos) << app.decision().reason;
+  EXPECT_EQ(app.rogue_inputs(), "TRACKS");
+  ASSERT_FALSE(rx.statuses.empty());
+  EXPECT_EQ(rx.statuses.back().rogue_inputs, "TRACKS");
+  // The real tracks were kept: the person is still the decisive object.
+  ASSERT_TRUE(app.decision().failsafe);
+  EXPECT_EQ(app.decision().ages.tracks_s < 0.05, true);
+}
+
+// Rogue traffic alone (the cell clear) stops at once, holds STOP for the hold
+// time after the last rejected message, then the usual release hold runs.
+TEST_F(MonitorAppTest, RogueTrafficHoldsStopUntilTheInputWasCleanForTheHoldTime) {
+  MonitorApp app(lcm, clock, test_settings());
+  reach_run(app);
+  clock.advance_us(10'000);
+  ssm::robot_circles_t far_away = test::still_tool(now(), 0.5);
+  far_away.circles[0].x_m = 100.0;
+  lcm.publish("ROBOT_CIRCLES", &far_away);  // unsigned "the robot is far away"
+  drain(app);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  EXPECT_NE(last_command().reason.find("rogue input on ROBOT_CIRCLES"), std::string::npos) << last_command().reason;
+  EXPECT_EQ(app.health().counter("robot_rejected_unsigned"), 1.0);
+  // Clean, fresh inputs: still STOP until 1 s after the rejection...
+  run_for(app, -1, 0.96);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  EXPECT_EQ(app.rogue_inputs(), "ROBOT_CIRCLES");
+  run_for(app, -1, 0.08);
+  EXPECT_EQ(app.rogue_inputs(), "");
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);  // now the release hold
+  run_for(app, -1, 1.04);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_RESUME) << last_command().reason;
+}
+
+// A log replayed into the live cell: the recorded bytes again (old sequence
+// numbers) and re-signed ones with an old utime are both rejected.
+TEST_F(MonitorAppTest, ReplayedTracksAreRejected) {
+  MonitorApp app(lcm, clock, test_settings());
+  reach_run(app);
+  ssm::track_list_t recorded = nobody_here(now());
+  tracker.sign(recorded, now());
+  const std::vector<std::uint8_t> bytes = tracker.bytes();
+  lcm.publish("TRACKS", bytes.data(), static_cast<unsigned>(bytes.size()));
+  drain(app);
+  EXPECT_EQ(app.health().counter("tracks_rejected_replayed"), 0.0);  // first time: the newest frame
+  clock.advance_us(40'000);
+  lcm.publish("TRACKS", bytes.data(), static_cast<unsigned>(bytes.size()));
+  drain(app);
+  EXPECT_EQ(app.health().counter("tracks_rejected_replayed"), 1.0);
+  ssm::track_list_t yesterday = nobody_here(now() - 86'400'000'000LL);
+  tracker.publish(lcm, "TRACKS", yesterday, now());
+  drain(app);
+  EXPECT_EQ(app.health().counter("tracks_rejected_out_of_window"), 1.0);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  EXPECT_NE(last_command().reason.find("TRACKS"), std::string::npos) << last_command().reason;
+}
+
+// A tracker host whose clock is 0.3 s ahead: its fresh tracks look 0.3 s in the
+// future, and 0.5 s old tracks would look 0.2 s old. The monitor names the skew.
+TEST_F(MonitorAppTest, ASenderClockAheadBeyondTheBoundStopsNamingTheClockSkew) {
+  MonitorApp app(lcm, clock, test_settings());
+  for (int i = 0; i < 30; ++i) {
+    clock.advance_us(40'000);
+    ssm::track_list_t m = nobody_here(now() + 300'000 - 500'000);  // 0.5 s old on its clock
+    tracker.publish(lcm, "TRACKS", m, now() + 300'000);
+    publish_robot(now());
+    drain(app);
+  }
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  EXPECT_NE(last_command().reason.find("clock skew: sender 'tracker' on TRACKS is 0.300 s ahead"), std::string::npos)
+      << last_command().reason;
+  // And the age was corrected: 0.5 s, not 0.2 s.
+  EXPECT_NEAR(app.decision().ages.tracks_s, 0.5, 1e-6);
+}
+
+// A tracker clock 0.3 s behind: the age is corrected (no false staleness), and
+// tracks really 0.6 s old are stale although their raw age is 0.9 s... and
+// really 0.1 s old ones are fresh although their raw age is 0.4 s.
+TEST_F(MonitorAppTest, ASenderClockBehindIsCorrectedToTheRightAge) {
+  MonitorApp app(lcm, clock, test_settings());
+  const auto behind = [&](double age_s) {
+    clock.advance_us(40'000);
+    ssm::track_list_t m = nobody_here(now() - 300'000 - core::s_to_us(age_s));
+    tracker.publish(lcm, "TRACKS", m, now() - 300'000);
+    publish_robot(now());
+    drain(app);
+  };
+  for (int i = 0; i < 40; ++i) behind(0.1);
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_RESUME) << last_command().reason;
+  EXPECT_NEAR(app.decision().ages.tracks_s, 0.1, 1e-6);
+  behind(0.6);  // an older frame: kept out (out of order), the last one ages
+  for (int i = 0; i < 12; ++i) {
+    clock.advance_us(40'000);
+    publish_robot(now());
+    drain(app);
+  }
+  EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP);
+  EXPECT_NE(last_command().reason.find("tracks stale"), std::string::npos) << last_command().reason;
+}
+
+// The monitor host's own wall clock steps back 10 s (NTP) and the tracker falls
+// silent: the tracks still go stale after their timeout (0.3 s here) of
+// monotonic time; a step forward does not make them stale early either.
+TEST_F(MonitorAppTest, AWallClockStepNeverDelaysOrFakesStaleness) {
+  for (const core::DurationUs step_us : {-10'000'000LL, 10'000'000LL}) {
+    MonitorApp app(lcm, clock, test_settings());
+    reach_run(app);
+    clock.step_utime(step_us);
+    for (int i = 0; i < 7; ++i) {  // 0.28 s: robot only
+      clock.advance_us(40'000);
+      publish_robot(now());
+      drain(app);
+    }
+    EXPECT_EQ(app.decision().command.op, CommandOp::kResume) << step_us << ": " << app.decision().reason;
+    for (int i = 0; i < 2; ++i) {  // 0.36 s
+      clock.advance_us(40'000);
+      publish_robot(now());
+      drain(app);
+    }
+    EXPECT_EQ(last_command().op, ssm::ssm_command_t::OP_STOP) << step_us;
+    EXPECT_NE(last_command().reason.find("tracks stale"), std::string::npos) << last_command().reason;
+    clock.step_utime(-step_us);
+  }
 }
 
 // The contract with robot_bridge: its CommandGate (same key, monitor_sender
@@ -362,32 +543,42 @@ TEST_F(MonitorAppTest, TheBridgesGateAcceptsTheMonitorsCommands) {
   core::GateParams gp;
   gp.monitor_sender = "ssm_monitor";
   gp.command_timeout_us = 100'000;
-  core::CommandGate gate(gp, core::CommandAuthenticator(test_key(), core::AuthWindow{}));
+  core::CommandGate gate(gp);
+  common::InputAuth auth;
+  auth.sender = "ssm_monitor";
+  auth.keys = {test_key()};
+  auth.max_age_us = 500'000;
+  auth.max_future_us = 200'000;
+  common::SignedInput command_in("SSM_COMMAND", auth, nullptr, "command_");
   MonitorApp app(lcm, clock, test_settings());
   std::size_t fed = 0;
   const auto feed = [&] {
     for (; fed < rx.commands.size(); ++fed) {
-      const common::DecodedCommand d = common::decode_command(rx.commands[fed]);
-      const core::GateResult r = gate.on_command(d.fields, d.tag, now());
+      const ssm::ssm_command_t& m = rx.commands[fed];
+      std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+      m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+      ASSERT_TRUE(command_in.accept(bytes.data(), bytes.size(), m, now(), clock.now_mono())) << fed;
+      const core::GateResult r =
+          gate.on_command(common::decode_command(m).fields, core::ChannelVerdict{true, {}, {}}, clock.now_mono());
       EXPECT_EQ(r.verdict, core::GateVerdict::kAccepted) << fed << ": " << r.reason;
     }
   };
   while (lcm.handleTimeout(0) > 0) {}
   feed();
-  EXPECT_EQ(gate.command(now()).op, CommandOp::kStop);
+  EXPECT_EQ(gate.command(clock.now_mono()).op, CommandOp::kStop);
   step(app, -1);
   for (int i = 0; i < 30; ++i) {
     step(app, -1, 40'000);
     feed();
   }
-  EXPECT_EQ(gate.command(now()).op, CommandOp::kResume);
+  EXPECT_EQ(gate.command(clock.now_mono()).op, CommandOp::kResume);
   step(app, 2.0, 40'000);
   feed();
-  EXPECT_EQ(gate.command(now()).op, CommandOp::kSlow);
-  EXPECT_DOUBLE_EQ(gate.command(now()).limit_m_s, 0.25);
+  EXPECT_EQ(gate.command(clock.now_mono()).op, CommandOp::kSlow);
+  EXPECT_DOUBLE_EQ(gate.command(clock.now_mono()).limit_m_s, 0.25);
   // The monitor dies: within the watchdog timeout the gate stops.
   clock.advance_us(101'000);
-  EXPECT_EQ(gate.command(now()).op, CommandOp::kStop);
+  EXPECT_EQ(gate.command(clock.now_mono()).op, CommandOp::kStop);
 }
 
 }  // namespace

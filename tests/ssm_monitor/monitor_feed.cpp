@@ -21,7 +21,8 @@
 #include <cstdio>
 #include <thread>
 
-#include "ssm/core/command_auth.hpp"
+#include "ssm/common/signed_channel.hpp"
+#include "ssm/core/key_file.hpp"
 #include "ssm/occlusion_map_t.hpp"
 #include "ssm/robot_circles_t.hpp"
 #include "ssm/ssm_command_t.hpp"
@@ -60,20 +61,15 @@ struct Checker {
   void on_command(const lcm::ReceiveBuffer*, const std::string&, const ssm::ssm_command_t* m) {
     const std::int64_t arrival = now_utime();
     const double t = (arrival - start_us) * 1e-6;
-    ssm::core::CommandFields f;
-    f.utime = m->utime;
-    f.seq = m->seq;
-    f.sender = m->sender;
-    f.op = static_cast<ssm::core::CommandOp>(m->op);
-    f.speed_limit_m_s = m->speed_limit_m_s;
-    f.reason = m->reason;
-    f.object_id = m->object_id;
-    f.robot_circle = m->robot_circle;
-    ssm::core::AuthTag tag;
-    std::copy(std::begin(m->auth_tag), std::end(m->auth_tag), tag.begin());
-    if (m->auth_valid != 1 || !ssm::core::tag_matches(f, tag, key)) ++bad_tags;
-    if (m->seq <= last_seq) ++bad_seq;
-    last_seq = m->seq;
+    // Re-encoding what was received gives the signed bytes (LCM's encoding is deterministic).
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m->getEncodedSize()));
+    m->encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+    const ssm::core::AuthKey keys[] = {key};
+    if (ssm::common::check_bytes(bytes.data(), bytes.size(), keys) != ssm::core::TagCheck::kValid ||
+        m->sender != "ssm_monitor")
+      ++bad_tags;
+    if (m->sender_seq <= last_seq) ++bad_seq;
+    last_seq = m->sender_seq;
     if (count > 0) {
       const double gap_ms = (arrival - last_arrival_us) * 1e-3;
       if (gap_ms > 75.0) {
@@ -129,6 +125,8 @@ int main(int argc, char** argv) {
   if (!lcm.good()) return 2;
   lcm.subscribe("SSM_COMMAND", &Checker::on_command, &ck);
   ck.start_us = now_utime();
+  // Signed as the cell's tracker and bridge would (the monitor accepts only them).
+  ssm::common::MessageSigner tracker("tracker", *key, ck.start_us), bridge("robot_bridge", *key, ck.start_us);
   std::int64_t next_robot = ck.start_us, next_tracks = ck.start_us;
   std::int32_t seq = 0;
   for (;;) {
@@ -136,8 +134,8 @@ int main(int argc, char** argv) {
     const double t = (now - ck.start_us) * 1e-6;
     if (t >= seconds) break;
     if (now >= next_robot) {
-      const ssm::robot_circles_t r = ssm::test::still_tool(now, 0.5);
-      lcm.publish("ROBOT_CIRCLES", &r);
+      ssm::robot_circles_t r = ssm::test::still_tool(now, 0.5);
+      bridge.publish(lcm, "ROBOT_CIRCLES", r, now);
       next_robot += 10'000;
     }
     if (now >= next_tracks) {
@@ -150,11 +148,11 @@ int main(int argc, char** argv) {
       p.vx_m_s = (t >= 2.5 && t < 6.5) ? -1.0 : (t >= 7.5 && t < 11.5) ? 1.0 : 0.0;
       m.tracks.push_back(p);
       m.ntracks = 1;
-      lcm.publish("TRACKS", &m);
+      tracker.publish(lcm, "TRACKS", m, now);
       ssm::occlusion_map_t o{};
       o.utime = now;
       o.tracker_name = "monitor_feed";
-      lcm.publish("OCCLUSION", &o);
+      tracker.publish(lcm, "OCCLUSION", o, now);
       next_tracks += 40'000;
     }
     const std::int64_t wait = std::min(next_robot, next_tracks) - now_utime();

@@ -20,7 +20,8 @@ InputAges input_ages(const MonitorInputs& in, TimeUs now_us);
 bool needs_occlusion(const MonitorConfig& cfg);
 
 // The reason to STOP, or nothing when every input is present, fresh,
-// finite and consistent. Checked in this order: config, missing input
+// finite and consistent. Checked in this order: config, channel faults
+// (rogue traffic, clock skew: MonitorInputs::channel_faults), missing input
 // (start-up), tracker fault, time stamps in the future, stale inputs,
 // non-finite values, contradictory values.
 std::optional<std::string> failsafe_reason(const MonitorConfig& cfg, const MonitorInputs& in,

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -57,6 +58,11 @@ struct MonitorInputs {
   const TracksInput* tracks = nullptr;
   const RobotInput* robot = nullptr;
   const OcclusionInput* occlusion = nullptr;
+  // Faults of the inputs' channels found by the process: rogue traffic (rejected
+  // messages within the hold time) or a sender's clock too far ahead, each a
+  // reason naming the channel. Any one is a STOP (a person may be hidden
+  // behind a forgery; a fast clock makes old data look fresh).
+  std::span<const std::string> channel_faults;
 };
 
 }  // namespace ssm::core
