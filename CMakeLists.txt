@@ -31,6 +31,9 @@ find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+# OpenSSL computes the message tags: its SHA-256 uses the CPU's SHA extensions
+# (about 5x libsodium's portable code on a 1081-beam scan; bench/auth).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(GTest REQUIRED)
 
 include(cmake/LcmTypes.cmake)

@@ -7,7 +7,7 @@
 // encoding. The tag is computed over the whole encoding (fingerprint included)
 // with those 32 bytes taken as zero: both ends hash the same bytes without
 // re-encoding, and a consumer checks the buffer it received as it is.
-// Pure: bytes in, tags out (libsodium computes the MAC).
+// Pure: bytes in, tags out (OpenSSL computes the MAC; libsodium compares in constant time).
 #include <array>
 #include <cstddef>
 #include <cstdint>
