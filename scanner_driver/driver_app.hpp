@@ -4,14 +4,19 @@
 //
 // Loop turn: connect when due (exponential backoff after failures), read what
 // arrived, feed it to core::cola::ScanStream, stamp each scan on the host
-// clock through ClockOffsetEstimator, publish, and keep HEALTH current. A
-// stream that goes silent for stream_timeout_s is treated as lost.
+// clock through ClockOffsetEstimator, sign and publish it, and keep HEALTH
+// current. A stream that goes silent for stream_timeout_s is treated as lost.
+//
+// Clocks (docs/time.md): scan utimes are epoch (the device clock mapped onto
+// the host's wall clock); every interval (backoff, stream timeout, scan age
+// and gaps, HEALTH period) is measured on the monotonic clock.
 #include <lcm/lcm-cpp.hpp>
 
 #include <string>
 
 #include "ssm/common/clock.hpp"
 #include "ssm/common/health.hpp"
+#include "ssm/common/signed_channel.hpp"
 #include "ssm/core/backoff.hpp"
 #include "ssm/core/clock_offset.hpp"
 #include "ssm/core/cola_stream.hpp"
@@ -25,6 +30,8 @@ struct DriverOptions {
   std::string host;
   int port = 0;
   std::string channel;      // empty: SCAN_<id>
+  std::string sender;       // empty: scanner_<id> (the name consumers accept on the channel)
+  core::AuthKey key{};      // signs every scan (loaded from --key-file by main)
   // Not on the command line (SPEC fixes it); documented in README.md.
   double health_rate_hz = 5.0;
   int connect_timeout_ms = 500;
@@ -35,6 +42,7 @@ struct DriverOptions {
   double max_drift_ppm = 100.0;   // clock offset estimate may rise this fast
 
   std::string scan_channel() const { return channel.empty() ? "SCAN_" + id : channel; }
+  std::string sender_name() const { return sender.empty() ? "scanner_" + id : sender; }
 };
 
 class DriverApp {
@@ -51,13 +59,15 @@ class DriverApp {
   std::uint64_t malformed() const { return stream_.counters().malformed; }
   std::uint64_t reconnects() const { return reconnects_; }
   const core::ClockOffsetEstimator& clock_offset() const { return offset_; }
+  const common::MessageSigner& signer() const { return signer_; }
 
  private:
-  void try_connect(core::TimeUs now_us);
-  void lose_connection(core::TimeUs now_us, const std::string& why);
-  void handle_bytes(const std::string& bytes, core::TimeUs arrival_us);
-  void publish_scan(const core::cola::DecodedScan& scan, core::TimeUs arrival_us);
-  void update_health(core::TimeUs now_us);
+  // *_mono: monotonic clock (intervals); *_utime: epoch (stamps).
+  void try_connect(core::TimeUs now_mono);
+  void lose_connection(core::TimeUs now_mono, const std::string& why);
+  void handle_bytes(const std::string& bytes, core::TimeUs arrival_utime, core::TimeUs arrival_mono);
+  void publish_scan(const core::cola::DecodedScan& scan, core::TimeUs arrival_utime, core::TimeUs arrival_mono);
+  void update_health(core::TimeUs now_mono);
 
   lcm::LCM& lcm_;
   const common::Clock& clock_;
@@ -69,11 +79,13 @@ class DriverApp {
   core::DeviceClockUnwrapper unwrap_;
   core::Backoff backoff_;
   common::HealthReporter health_;
+  common::MessageSigner signer_;
 
-  core::TimeUs next_attempt_us_ = 0;
-  core::TimeUs last_bytes_us_ = 0;    // host time bytes last arrived
-  core::TimeUs last_scan_us_ = 0;     // host arrival of the last published scan
-  core::TimeUs disconnected_since_us_ = 0;
+  core::TimeUs next_attempt_mono_ = 0;
+  core::TimeUs last_bytes_mono_ = 0;    // bytes last arrived
+  core::TimeUs last_scan_mono_ = 0;     // arrival of the last published scan (when have_scan_)
+  bool have_scan_ = false;
+  core::TimeUs disconnected_since_mono_ = 0;
   std::string last_error_;
   bool ever_connected_ = false;
   bool have_seq_ = false;

@@ -3,7 +3,10 @@
 #include <lcm/lcm-cpp.hpp>
 #include <spdlog/spdlog.h>
 
+#include <string>
+
 #include "driver_app.hpp"
+#include "ssm/common/auth_config.hpp"
 #include "ssm/common/process.hpp"
 #include "ssm/common/process_memory.hpp"
 
@@ -18,6 +21,12 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::Range(1, 65535));
   app.add_option("--channel", opts.channel, "LCM channel for the scans (default SCAN_<ID>)");
+  std::string key_file;
+  app.add_option("--key-file", key_file,
+                 "key file (64 hex digits, chmod 600) every scan is signed with, e.g. config/keys/demo_cell.key")
+      ->required();
+  app.add_option("--sender", opts.sender,
+                 "sender name in every scan; the tracker accepts one per channel (default scanner_<ID>)");
   ssm::common::add_common_options(app, common);
   CLI11_PARSE(app, argc, argv);
   if (opts.id.empty()) {
@@ -25,6 +34,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   ssm::common::setup_logging("scanner_driver", common.log_level);
+  // Unsigned scans would be rejected by every tracker: refuse to start without a usable key.
+  try {
+    opts.key = ssm::common::load_key_or_throw(key_file);
+  } catch (const std::exception& e) {
+    spdlog::critical("--key-file: {} (the driver signs every scan; without the cell's key no tracker accepts them)",
+                     e.what());
+    return 2;
+  }
   ssm::common::prepare_process_memory_logged("scanner_driver");
   ssm::common::install_signal_handlers();
 
@@ -35,7 +52,8 @@ int main(int argc, char** argv) {
   }
   ssm::common::SystemClock clock;
   ssm::scanner_driver::DriverApp driver(lcm, clock, opts);
-  spdlog::info("scanner '{}': {}:{} -> {}", opts.id, opts.host, opts.port, opts.scan_channel());
+  spdlog::info("scanner '{}': {}:{} -> {} (signed as '{}')", opts.id, opts.host, opts.port, opts.scan_channel(),
+               opts.sender_name());
   while (!ssm::common::shutdown_requested()) driver.run_once();
   driver.stop();
   spdlog::info("scanner '{}': stopped after {} scans, {} malformed telegrams, {} reconnects", opts.id,

@@ -21,13 +21,13 @@ processes:
   - name: driver_left
     host: scanners
     command: scanner_driver
-    args: [--id, left, --host, 192.168.0.1, --port, "2111"]
+    args: [--id, left, --host, 192.168.0.1, --port, "2111", --key-file, config/keys/demo_cell.key]
     respawn: on-failure
     rt_priority: 21
   - name: driver_right
     host: scanners
     command: scanner_driver
-    args: [--id, right, --host, 192.168.0.2, --port, "2111"]
+    args: [--id, right, --host, 192.168.0.2, --port, "2111", --key-file, config/keys/demo_cell.key]
     respawn: on-failure
     rt_priority: 21
   - name: logger

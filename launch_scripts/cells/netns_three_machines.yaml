@@ -20,12 +20,12 @@ processes:
   - name: driver_left
     host: m1
     command: scanner_driver
-    args: [--id, left, --host, 10.77.0.1, --port, "2111"]
+    args: [--id, left, --host, 10.77.0.1, --port, "2111", --key-file, config/keys/demo_cell.key]
     wait_for: [{tcp: "10.77.0.1:2111", timeout_s: 10}]
   - name: driver_right
     host: m1
     command: scanner_driver
-    args: [--id, right, --host, 10.77.0.1, --port, "2112"]
+    args: [--id, right, --host, 10.77.0.1, --port, "2112", --key-file, config/keys/demo_cell.key]
     wait_for: [{tcp: "10.77.0.1:2112", timeout_s: 10}]
   - name: tracker
     host: m2

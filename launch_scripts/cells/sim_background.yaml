@@ -14,11 +14,11 @@ processes:
     args: [--scenario, "${SCENARIO}", --empty]
   - name: driver_left
     command: scanner_driver
-    args: [--id, left, --host, 127.0.0.1, --port, "2111"]
+    args: [--id, left, --host, 127.0.0.1, --port, "2111", --key-file, config/keys/demo_cell.key]
     wait_for: [{tcp: "127.0.0.1:2111", timeout_s: 10}]
   - name: driver_right
     command: scanner_driver
-    args: [--id, right, --host, 127.0.0.1, --port, "2112"]
+    args: [--id, right, --host, 127.0.0.1, --port, "2112", --key-file, config/keys/demo_cell.key]
     wait_for: [{tcp: "127.0.0.1:2112", timeout_s: 10}]
   - name: tracker_bg
     command: tracker

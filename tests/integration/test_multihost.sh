@@ -76,9 +76,9 @@ inns() { local n=$1; shift; exec ip netns exec "${NS}$n" env LCM_DEFAULT_URL="$U
 inns 1 "$BIN/ssm_sim" --scenario "$work/scenario.yaml" --empty --bind 0.0.0.0 >"$work/bg_sim.log" 2>&1 &
 pids+=($!)
 sleep 1
-inns 1 "$BIN/scanner_driver" --id left --host 10.77.0.1 --port 2111 >"$work/bg_left.log" 2>&1 &
+inns 1 "$BIN/scanner_driver" --id left --host 10.77.0.1 --port 2111 --key-file config/keys/demo_cell.key >"$work/bg_left.log" 2>&1 &
 pids+=($!)
-inns 1 "$BIN/scanner_driver" --id right --host 10.77.0.1 --port 2112 >"$work/bg_right.log" 2>&1 &
+inns 1 "$BIN/scanner_driver" --id right --host 10.77.0.1 --port 2112 --key-file config/keys/demo_cell.key >"$work/bg_right.log" 2>&1 &
 pids+=($!)
 timeout 40 ip netns exec "${NS}2" env LCM_DEFAULT_URL="$URL" "$BIN/tracker" --config config/tracker/nist.yaml \
   --cell "$work/scenario.yaml" --record-background "$work/background.yaml" --frames 50 >"$work/bg_tracker.log" 2>&1 \

@@ -21,7 +21,7 @@ start_bg logger1 "$BIN/ssm_logger" -o "$work/fake.lcm" --channels 'SCAN_fake|HEA
 wait_for "$work/logger1.err" "recording to"
 start_bg --out fake python3 "$SRC/tests/integration/fake_cola_server.py" 2190 "$work/summary.json"
 wait_for "$work/fake.out" listening
-start_bg driver1 "$BIN/scanner_driver" --id fake --host 127.0.0.1 --port 2190
+start_bg driver1 "$BIN/scanner_driver" --id fake --host 127.0.0.1 --port 2190 --key-file "$SRC/config/keys/demo_cell.key"
 wait_ok fake "the fake server"
 sleep 0.6  # at least two HEALTH periods after the last byte
 stop_bg driver1   # scanner_driver
@@ -60,7 +60,7 @@ start_bg logger2 "$BIN/ssm_logger" -o "$work/kill.lcm" --channels 'SCAN_left|HEA
 wait_for "$work/logger2.err" "recording to"
 start_bg sim1 "$BIN/ssm_sim" --scenario config/scenarios/test_standing.yaml
 wait_for "$work/sim1.err" "serving CoLa-A on .*:2111"
-start_bg driver2 "$BIN/scanner_driver" --id left --host 127.0.0.1 --port 2111
+start_bg driver2 "$BIN/scanner_driver" --id left --host 127.0.0.1 --port 2111 --key-file "$SRC/config/keys/demo_cell.key"
 sleep 3
 kill -KILL "$sim1_pid"; wait "$sim1_pid" 2>/dev/null || true
 sleep 2

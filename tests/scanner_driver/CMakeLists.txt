@@ -2,5 +2,6 @@
 # LCM over memq:// (in-process), a ManualClock.
 add_executable(scanner_driver_tests driver_app_test.cpp)
 target_link_libraries(scanner_driver_tests PRIVATE ssm_scanner_driver_lib ssm_test_util ssm_warnings GTest::gtest_main)
+target_compile_definitions(scanner_driver_tests PRIVATE SSM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(scanner_driver_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

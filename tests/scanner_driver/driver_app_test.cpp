@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "common/health_test_util.hpp"
+#include "ssm/common/auth_config.hpp"
 #include "ssm/common/clock.hpp"
+#include "ssm/common/signed_channel.hpp"
 #include "ssm/core/cola_a.hpp"
 #include "ssm/laser_scan_t.hpp"
 
@@ -70,10 +72,18 @@ std::string telegram(std::uint32_t k, std::uint32_t scan_us, std::uint32_t tx_us
   return cola::format_telegram(t);
 }
 
+// The cell's demo key, as the launch files pass it (--key-file config/keys/demo_cell.key).
+core::AuthKey demo_key() { return common::load_key_or_throw(std::string(SSM_SOURCE_DIR) + "/config/keys/demo_cell.key"); }
+
 struct Received {
   std::vector<ssm::laser_scan_t> scans;
+  std::vector<std::vector<std::uint8_t>> scan_bytes;   // as received, for tag checks
   std::vector<ssm::health_t> health;
-  void on_scan(const lcm::ReceiveBuffer*, const std::string&, const ssm::laser_scan_t* m) { scans.push_back(*m); }
+  void on_scan(const lcm::ReceiveBuffer* rb, const std::string&, const ssm::laser_scan_t* m) {
+    scans.push_back(*m);
+    const auto* p = static_cast<const std::uint8_t*>(rb->data);
+    scan_bytes.emplace_back(p, p + rb->data_size);
+  }
   void on_health(const lcm::ReceiveBuffer*, const std::string&, const ssm::health_t* m) { health.push_back(*m); }
 };
 
@@ -89,6 +99,7 @@ class DriverAppTest : public ::testing::Test {
     o.host = "127.0.0.1";
     o.port = scanner_.port();
     o.poll_ms = 20;
+    o.key = demo_key();
     return o;
   }
   void pump(DriverApp& app, int turns) {
@@ -166,11 +177,58 @@ TEST_F(DriverAppTest, MalformedTelegramsAreCountedAndTheConnectionLossReported) 
   EXPECT_EQ(metric(h, "malformed_telegrams"), 1.0);
   EXPECT_NE(h.status_text.find("disconnected"), std::string::npos) << h.status_text;
 
-  // The first retry is due 0.1 s after the loss; the listener is still there.
+  // The first retry is due 0.1 s after the loss on the monotonic clock; the
+  // listener is still there. A wall-clock step back (NTP) must not delay it.
+  clock_.step_utime(-10'000'000);
   clock_.advance_us(150'000);
   pump(app, 1);
   EXPECT_TRUE(app.connected());
   EXPECT_EQ(app.reconnects(), 1u);
+}
+
+TEST_F(DriverAppTest, ScansAreSignedAsTheScannerAndVerifyWithTheDemoKey) {
+  const core::TimeUs start_utime = clock_.now_utime();
+  DriverApp app(lcm_, clock_, options());
+  app.run_once();
+  scanner_.accept_and_read_request();
+  scanner_.send(telegram(0, 0, 1000) + telegram(1, 40000, 41000));
+  clock_.advance_us(2000);
+  pump(app, 3);
+  ASSERT_EQ(rx_.scans.size(), 2u);
+
+  common::InputAuth auth;
+  auth.sender = "scanner_t";   // the default sender: scanner_<id>
+  auth.keys = {demo_key()};
+  auth.max_age_us = 1'000'000;
+  auth.max_future_us = 1'000'000;
+  common::SignedInput input("SCAN_t", auth, nullptr, "scan_t_");
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& m = rx_.scans[k];
+    EXPECT_EQ(m.sender, "scanner_t");
+    // The sequence starts at the start-up time in us: a restarted driver continues above its old numbers.
+    EXPECT_EQ(m.sender_seq, start_utime + 1 + static_cast<std::int64_t>(k));
+    EXPECT_EQ(m.sent_utime, clock_.now_utime());
+    const auto& bytes = rx_.scan_bytes[k];
+    EXPECT_EQ(common::check_bytes(bytes.data(), bytes.size(), auth.keys), core::TagCheck::kValid);
+    EXPECT_TRUE(input.accept(bytes.data(), bytes.size(), m, clock_.now_utime(), clock_.now_mono())) << "scan " << k;
+  }
+  core::AuthKey other = demo_key();
+  other[0] ^= 1;
+  const std::vector<core::AuthKey> wrong{other};
+  EXPECT_EQ(common::check_bytes(rx_.scan_bytes[0].data(), rx_.scan_bytes[0].size(), wrong), core::TagCheck::kInvalid);
+}
+
+TEST_F(DriverAppTest, SenderNameComesFromTheOptions) {
+  DriverOptions o = options();
+  o.sender = "left_driver";
+  DriverApp app(lcm_, clock_, o);
+  EXPECT_EQ(app.signer().sender(), "left_driver");
+  app.run_once();
+  scanner_.accept_and_read_request();
+  scanner_.send(telegram(0, 0, 1000));
+  pump(app, 3);
+  ASSERT_EQ(rx_.scans.size(), 1u);
+  EXPECT_EQ(rx_.scans[0].sender, "left_driver");
 }
 
 }  // namespace
