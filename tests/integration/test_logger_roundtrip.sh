@@ -23,7 +23,7 @@
 #  6. a copy cut at an arbitrary byte reads back to its last whole event;
 #     garbage is rejected with a clear message; existing files are never
 #     overwritten.
-# Must stay well under 60 s (about 20 s here).
+# Must stay well under 60 s (about 25 s here).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 export LCM_DEFAULT_URL=$LOCAL_LCM_URL
@@ -127,7 +127,7 @@ first_msg ROBOT_CIRCLES | grep -q '^{"utime":1700000000000000,"commanded_speed_m
   || fail "dump of ROBOT_CIRCLES: $(first_msg ROBOT_CIRCLES)"
 first_msg TRACKS | grep -q '^{"utime":1700000000000000,"tracker_name":"legs","seq":0,"status":0,"status_text":"ok","nscans":2,"scan_ids":\["A","B"\],"scan_utimes":\[1699999999999900,1700000000000000\],"processing_time_us":150,"ntracks":3,"tracks":\[{"id":1,"state":1,"x_m":2,"y_m":-0.5,"vx_m_s":0.25,"vy_m_s":-0.125,"radius_m":0.3,"covariance":\[\[0.01,0.001,0.002,0.003\],' \
   || fail "dump of TRACKS: $(first_msg TRACKS | cut -c1-300)"
-first_msg SSM_STATUS | grep -q '^{"utime":1700000000000000,"mode":1,"state":1,"speed_limit_m_s":0.25,"reason":"margin 0.25 m","decisive_pair":1,"min_margin_m":0.25,"tracks_age_s":0.01,"robot_age_s":0.004,"occlusion_age_s":"nan","npairs":2,"pairs":\[{"object_id":1,"robot_circle":"forearm","distance_m":1.5,' \
+first_msg SSM_STATUS | grep -q '^{"utime":1700000000000000,"mode":1,"state":1,"speed_limit_m_s":0.25,"reason":"margin 0.25 m","decisive_pair":1,"min_margin_m":0.25,"tracks_age_s":0.01,"robot_age_s":0.004,"occlusion_age_s":"nan","rogue_inputs":"","npairs":2,"pairs":\[{"object_id":1,"robot_circle":"forearm","distance_m":1.5,' \
   || fail "dump of SSM_STATUS: $(first_msg SSM_STATUS | cut -c1-300)"
 scan=$(first_msg SCAN_A)
 [[ "$scan" == '{"utime":1700000000000000,"device_utime":1000,"scanner_id":"A","seq":0,"angle_min_rad":-2.35619449,"angle_increment_rad":0.004363323,"range_min_m":0.05,"range_max_m":30,"scan_time_s":0.005,"nranges":1081,"ranges_m":[0,0.501,0.502,'* ]] \
@@ -214,8 +214,9 @@ awk '$1 != "channel" && $1 != "keys:" && $1 != "SSM_STATUS" && $1 != "GROUND_TRU
      $1 != "FOREIGN" && $1 != "FOREIGN_SHORT" && $1 != "total" { n++; if ($2 == 0 || $3 != $2 || $4 != 0 || $5 != 0) bad = bad " " $1 }
      END { if (bad != "" || n != 7) { print "not all valid:" bad " (" n " signed channels)"; exit 1 } }' "$work/resigned.verify" \
   || fail "re-signed messages do not all verify"
-first_event=$("$BIN/ssm_logtool" dump "$work/resigned.lcm" | head -1)
-cmd=$("$BIN/ssm_logtool" dump "$work/resigned.lcm" --channel SSM_COMMAND | head -1)
+"$BIN/ssm_logtool" dump "$work/resigned.lcm" >"$work/resigned.jsonl"
+first_event=$(head -1 "$work/resigned.jsonl")
+cmd=$(grep -m1 '^{"channel":"SSM_COMMAND",' "$work/resigned.jsonl")
 log_start=$(awk '/^start:/ {print $2}' "$work/first.info")
 python3 - "$cmd" "$first_event" "$replay_start_us" "$log_start" <<'PY' || fail "re-signed SSM_COMMAND: $cmd"
 import json, sys

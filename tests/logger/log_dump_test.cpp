@@ -240,7 +240,7 @@ TEST(LogDump, StatusWithPairsAndNaN) {
   std::string raw;
   const Json::Value msg = dump_one(ssm::testing::make_status(20), "SSM_STATUS", 21, &raw)["msg"];
   expect_members(msg, {"utime", "mode", "state", "speed_limit_m_s", "reason", "decisive_pair", "min_margin_m",
-                       "tracks_age_s", "robot_age_s", "occlusion_age_s", "npairs", "pairs"});
+                       "tracks_age_s", "robot_age_s", "occlusion_age_s", "rogue_inputs", "npairs", "pairs"});
   EXPECT_EQ(msg["utime"].asInt64(), 20);
   EXPECT_EQ(msg["mode"].asInt(), 1);
   EXPECT_EQ(msg["state"].asInt(), 1);
@@ -251,6 +251,7 @@ TEST(LogDump, StatusWithPairsAndNaN) {
   EXPECT_EQ(msg["tracks_age_s"].asDouble(), 0.01);
   EXPECT_EQ(msg["robot_age_s"].asDouble(), 0.004);
   EXPECT_EQ(msg["occlusion_age_s"].asString(), "nan");  // non-finite: a string, still valid JSON
+  EXPECT_EQ(msg["rogue_inputs"].asString(), "");
   ASSERT_EQ(msg["npairs"].asInt(), 2);
   const int ids[] = {1, -1};
   for (int k = 0; k < 2; ++k) {

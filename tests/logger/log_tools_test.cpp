@@ -46,7 +46,9 @@ TEST(LogTools, InfoCountsRatesTypesAndDuration) {
   std::ostringstream out;
   print_info(out, info);
   EXPECT_NE(out.str().find("duration: 2.000 s"), std::string::npos) << out.str();
-  EXPECT_NE(out.str().find("SCAN_A          21      10.00          18522  ssm.laser_scan_t"), std::string::npos) << out.str();
+  // 21 scans of 949 bytes: fingerprint 8, two int64 16, "A" 6, seq 4, five doubles 40,
+  // 4 + 100 ranges 400, 4 + 100 intensities 400, trailer ("scanner_driver" 19, 16, tag 32) 67.
+  EXPECT_NE(out.str().find("SCAN_A          21      10.00          19929  ssm.laser_scan_t"), std::string::npos) << out.str();
 }
 
 TEST(LogTools, CutExtractsATimeRangeAndRefusesOverwrite) {

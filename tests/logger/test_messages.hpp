@@ -201,6 +201,7 @@ inline ssm_status_t make_status(int64_t utime) {
   m.tracks_age_s = 0.01;
   m.robot_age_s = 0.004;
   m.occlusion_age_s = NAN;  // non-finite values must still give valid JSON
+  m.rogue_inputs = "";
   m.npairs = 2;
   m.pairs = {make_pair(1), make_pair(-1)};
   return m;
