@@ -50,22 +50,26 @@ BridgeApp::BridgeApp(lcm::LCM& lcm, const common::Clock& clock, BridgeConfig con
       clock_(clock),
       cfg_(std::move(config)),
       health_(lcm, "robot_bridge", cfg_.instance, cfg_.health_rate_hz, cfg_.channels.health),
-      gate_(core::GateParams{cfg_.monitor_sender, cfg_.command_timeout_us, cfg_.restriction_hold_us},
-            core::CommandAuthenticator(cfg_.key, cfg_.auth)),
+      // Metrics "rejected_<reason>": every SSM_COMMAND that is not the monitor's, authenticated.
+      command_in_(cfg_.channels.command, cfg_.command_input, &health_, ""),
+      // A restarted bridge continues above its old sequence numbers.
+      signer_(cfg_.signing.sender, cfg_.signing.key, clock.now_utime()),
+      gate_(core::GateParams{cfg_.monitor_sender(), cfg_.command_timeout_us, cfg_.restriction_hold_us}),
       circles_(cfg_.model, cfg_.velocity),
       acks_(cfg_.ack_timeout_us),
       backoff_us_(cfg_.reconnect_min_us) {
   lcm_.subscribe(cfg_.channels.command, &BridgeApp::on_command_message, this);
-  command_ = gate_.command(clock_.now_utime());
-  spdlog::info("robot_bridge: controller {}:{}, robot {} ({} joints), monitor '{}', command timeout {} ms",
-               cfg_.controller_host, cfg_.controller_port, cfg_.model.name, cfg_.model.dof(), cfg_.monitor_sender,
-               cfg_.command_timeout_us / 1000);
+  command_ = gate_.command(clock_.now_mono());
+  spdlog::info("robot_bridge: controller {}:{}, robot {} ({} joints), monitor '{}' ({} key(s)), command timeout {} ms, "
+               "signing as '{}'",
+               cfg_.controller_host, cfg_.controller_port, cfg_.model.name, cfg_.model.dof(), cfg_.monitor_sender(),
+               cfg_.command_input.keys.size(), cfg_.command_timeout_us / 1000, cfg_.signing.sender);
 }
 
 // ---------------------------------------------------------------- main loop
 
 void BridgeApp::spin_once(int max_wait_ms) {
-  const TimeUs now = clock_.now_utime();
+  const TimeUs now = clock_.now_mono();
   pollfd fds[2] = {};
   nfds_t n = 0;
   fds[n++] = {lcm_.getFileno(), POLLIN, 0};
@@ -80,7 +84,7 @@ void BridgeApp::spin_once(int max_wait_ms) {
       // Drain what is queued, bounded so the controller is served too.
       for (int i = 0; i < 64 && lcm_.handleTimeout(0) > 0; ++i) {}
     }
-    if (n > 1 && fds[1].revents) handle_link_io(fds[1].revents, clock_.now_utime());
+    if (n > 1 && fds[1].revents) handle_link_io(fds[1].revents, clock_.now_mono());
   }
   tick();
 }
@@ -91,24 +95,24 @@ int BridgeApp::wait_ms(TimeUs now, int max_wait_ms) const {
     if (t) next = std::min(next, *t);
   };
   consider(gate_.next_change_us(now));
-  if (link_ == Link::kWaiting) consider(next_connect_us_);
+  if (link_ == Link::kWaiting) consider(next_connect_mono_);
   if (link_ == Link::kAwaitingHello || link_ == Link::kReady) {
-    consider(next_heartbeat_us_);
+    consider(next_heartbeat_mono_);
     consider(acks_.next_deadline_us());
-    consider(last_rx_us_ + cfg_.controller_timeout_us + 1);
+    consider(last_rx_mono_ + cfg_.controller_timeout_us + 1);
   }
   if (next <= now) return 0;
   return static_cast<int>((next - now + 999) / 1000);  // round up: do not wake early and spin
 }
 
 void BridgeApp::tick() {
-  const TimeUs now = clock_.now_utime();
-  if (link_ == Link::kWaiting && now >= next_connect_us_) try_connect(now);
-  if (link_ == Link::kConnecting && now - connect_started_us_ > cfg_.controller_timeout_us)
+  const TimeUs now = clock_.now_mono();
+  if (link_ == Link::kWaiting && now >= next_connect_mono_) try_connect(now);
+  if (link_ == Link::kConnecting && now - connect_started_mono_ > cfg_.controller_timeout_us)
     disconnect("connect timed out", now);
   if (link_ == Link::kAwaitingHello || link_ == Link::kReady) {
-    if (now - last_rx_us_ > cfg_.controller_timeout_us) {
-      disconnect("controller silent for " + std::to_string((now - last_rx_us_) / 1000) + " ms", now);
+    if (now - last_rx_mono_ > cfg_.controller_timeout_us) {
+      disconnect("controller silent for " + std::to_string((now - last_rx_mono_) / 1000) + " ms", now);
     } else {
       bool resend = false;
       for (const auto& o : acks_.expire(now)) {
@@ -121,19 +125,19 @@ void BridgeApp::tick() {
       // A gap of 3 heartbeat periods (this loop stalled) may have tripped the
       // controller's watchdog (0.2 s = 4 periods by default), after which it
       // waits for a new SLOW or RESUME: send the command in force again.
-      if (now - last_sent_us_ > 3 * cfg_.heartbeat_period_us) {
+      if (now - last_sent_mono_ > 3 * cfg_.heartbeat_period_us) {
         health_.count("stall_resends");
         if (log_allowed("stall", now))
           spdlog::warn("no line sent to the controller for {} ms: re-sending the command in force",
-                       (now - last_sent_us_) / 1000);
+                       (now - last_sent_mono_) / 1000);
         resend = true;
       }
       update_command(now, resend);
-      if (link_ != Link::kWaiting && now >= next_heartbeat_us_) {
+      if (link_ != Link::kWaiting && now >= next_heartbeat_mono_) {
         send_line(rl::BridgeOp::kHeartbeat, 0.0, now);
         // Fixed rate; after a stall start afresh rather than send a burst.
-        next_heartbeat_us_ += cfg_.heartbeat_period_us;
-        if (next_heartbeat_us_ <= now) next_heartbeat_us_ = now + cfg_.heartbeat_period_us;
+        next_heartbeat_mono_ += cfg_.heartbeat_period_us;
+        if (next_heartbeat_mono_ <= now) next_heartbeat_mono_ = now + cfg_.heartbeat_period_us;
       }
     }
   } else {
@@ -145,7 +149,7 @@ void BridgeApp::tick() {
 // ---------------------------------------------------------------- SSM_COMMAND
 
 void BridgeApp::on_command_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  const TimeUs now = clock_.now_utime();
+  const TimeUs now = clock_.now_mono();
   ssm::ssm_command_t msg;
   if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
     health_.count("decode_errors");
@@ -159,7 +163,13 @@ void BridgeApp::on_command_message(const lcm::ReceiveBuffer* rbuf, const std::st
     if (log_allowed("op", now))
       spdlog::warn("{}: command from '{}' has unknown op {}: treated as STOP", channel, in.fields.sender, msg.op);
   }
-  const core::GateResult r = gate_.on_command(in.fields, in.tag, now);
+  // Tag over the received bytes, sender, age window, sequence. A rejection is
+  // counted ("rejected_<reason>") and logged as "rogue" by the SignedInput;
+  // the gate may still obey it as a restriction (anyone may stop the robot).
+  const bool accepted = command_in_.accept(rbuf, msg, clock_);
+  const core::ChannelVerdict verdict =
+      accepted ? core::ChannelVerdict{true, core::Rejection::kUnsigned, {}} : command_in_.verifier().last_rejection();
+  const core::GateResult r = gate_.on_command(in.fields, verdict, now);
   switch (r.verdict) {
     case core::GateVerdict::kAccepted: health_.count("commands_accepted"); break;
     case core::GateVerdict::kRestriction:
@@ -169,10 +179,12 @@ void BridgeApp::on_command_message(const lcm::ReceiveBuffer* rbuf, const std::st
                      in.fields.sender, r.reason, in.fields.reason);
       break;
     case core::GateVerdict::kRejected:
-      health_.count("rejected_" + r.reason);
+      health_.count("commands_ignored");
       if (log_allowed("rejected " + r.reason, now))
-        spdlog::warn("{}: rejected {} from '{}' seq {}: {}", channel, core::to_string(in.fields.op), in.fields.sender,
-                     in.fields.seq, r.reason);
+        spdlog::warn("{}: rogue {} from '{}' seq {} ignored ({}): only an authenticated command from '{}' may let "
+                     "the robot move",
+                     channel, core::to_string(in.fields.op), in.fields.sender, in.fields.seq, r.reason,
+                     cfg_.monitor_sender());
       break;
   }
   // At once: a STOP must not wait for the next tick.
@@ -210,7 +222,7 @@ void BridgeApp::update_command(TimeUs now, bool force) {
 
 void BridgeApp::try_connect(TimeUs now) {
   std::string error;
-  connect_started_us_ = now;
+  connect_started_mono_ = now;
   if (!tcp_.start_connect(cfg_.controller_host, cfg_.controller_port, error)) {
     disconnect(error, now);
     return;
@@ -224,7 +236,7 @@ void BridgeApp::on_connected(TimeUs now) {
   spdlog::info("connected to the controller at {}:{}", cfg_.controller_host, cfg_.controller_port);
   link_ = Link::kAwaitingHello;
   link_status_ = "connected, awaiting HELLO";
-  last_rx_us_ = now;
+  last_rx_mono_ = now;
   seq_ = 0;
   command_seq_ = -1;
   last_ack_seq_ = -1;
@@ -236,11 +248,11 @@ void BridgeApp::on_connected(TimeUs now) {
   circles_.reset();
   controller_clock_ = core::ClockOffsetEstimator();
   clock_resets_seen_ = 0;
-  next_heartbeat_us_ = now + cfg_.heartbeat_period_us;
+  next_heartbeat_mono_ = now + cfg_.heartbeat_period_us;
   // Whatever was in force before, the robot stays stopped on a new connection
   // until the monitor's next valid command.
   gate_.require_fresh_command("connected to the controller: STOP until the next valid command from " +
-                              cfg_.monitor_sender);
+                              cfg_.monitor_sender());
   update_command(now);
 }
 
@@ -259,7 +271,7 @@ void BridgeApp::disconnect(const std::string& why, TimeUs now) {
   link_status_ = why;
   sent_.reset();
   acked_.reset();
-  next_connect_us_ = now + backoff_us_;
+  next_connect_mono_ = now + backoff_us_;
   backoff_us_ = std::min(2 * backoff_us_, cfg_.reconnect_max_us);
 }
 
@@ -297,7 +309,7 @@ void BridgeApp::on_line(const std::string& line, TimeUs now) {
     if (log_allowed("parse", now)) spdlog::warn("bad controller line ({}): '{}'", parsed.error, line.substr(0, 120));
     return;
   }
-  last_rx_us_ = now;  // only valid lines prove the controller alive
+  last_rx_mono_ = now;  // only valid lines prove the controller alive
   std::visit([&](const auto& v) {
     using T = std::decay_t<decltype(v)>;
     if constexpr (std::is_same_v<T, rl::Hello>) on_hello(v, now);
@@ -350,19 +362,21 @@ void BridgeApp::on_state(const rl::State& s, TimeUs now) {
   last_state_seq_ = s.seq;
 
   const TimeUs controller_us = static_cast<TimeUs>(std::llround(s.time_s * 1e6));
-  const TimeUs utime = controller_clock_.update(controller_us, now);
+  // The controller's clock mapped onto our wall clock (the stamps are epoch time).
+  const TimeUs utime = controller_clock_.update(controller_us, clock_.now_utime());
   if (controller_clock_.resets() != clock_resets_seen_) {
     health_.count("controller_clock_resets", controller_clock_.resets() - clock_resets_seen_);
     clock_resets_seen_ = controller_clock_.resets();
   }
   const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(s.joints.data(), static_cast<Eigen::Index>(s.joints.size()));
   const auto circles = circles_.update(s.time_s, q);
-  const ssm::robot_state_t state_msg = to_lcm(s, utime, controller_us, last_ack_seq_);
-  const ssm::robot_circles_t circles_msg = to_lcm(circles, s, utime);
-  lcm_.publish(cfg_.channels.state, &state_msg);
-  lcm_.publish(cfg_.channels.circles, &circles_msg);
+  ssm::robot_state_t state_msg = to_lcm(s, utime, controller_us, last_ack_seq_);
+  ssm::robot_circles_t circles_msg = to_lcm(circles, s, utime);
+  const TimeUs sent_utime = clock_.now_utime();
+  signer_.publish(lcm_, cfg_.channels.state, state_msg, sent_utime);
+  signer_.publish(lcm_, cfg_.channels.circles, circles_msg, sent_utime);
   health_.count("states");
-  last_state_us_ = now;
+  last_state_mono_ = now;
 
   // Trust, but verify: under an acknowledged SLOW the override must respect the cap.
   if (acked_ && acked_->op == CommandOp::kSlow && s.motion != rl::Motion::kPaused &&
@@ -410,7 +424,7 @@ bool BridgeApp::send_line(rl::BridgeOp op, double limit_m_s, TimeUs now) {
     return false;
   }
   acks_.sent(line.seq, op, now);
-  last_sent_us_ = now;
+  last_sent_mono_ = now;
   health_.count("lines_sent");
   if (op != rl::BridgeOp::kHeartbeat) spdlog::debug("sent {}", rl::format(line).substr(0, 40));
   return true;
@@ -425,27 +439,32 @@ void BridgeApp::update_health(TimeUs now) {
   health_.set("command_limit_m_s", command_.op == CommandOp::kSlow ? command_.limit_m_s : 0.0);
   health_.set("command_source", static_cast<double>(command_.source));
   health_.set("sent_op", sent_ ? static_cast<double>(sent_->op) : -1.0);
-  if (const auto t = gate_.last_accepted_us()) health_.set("monitor_command_age_s", core::us_to_s(now - *t));
-  if (last_state_us_) health_.set("state_age_s", core::us_to_s(now - *last_state_us_));
+  if (const auto t = gate_.last_accepted_mono()) health_.set("monitor_command_age_s", core::us_to_s(now - *t));
+  if (last_state_mono_) health_.set("state_age_s", core::us_to_s(now - *last_state_mono_));
   if (controller_clock_.initialized()) health_.set("clock_offset_s", core::us_to_s(controller_clock_.offset_us()));
   health_.set("acks_pending", static_cast<double>(acks_.pending()));
+  command_in_.report(health_, now);  // "clock_ahead_ms", "accepted"
+  const auto skew = command_in_.skew_fault(now);
 
   if (link_ != Link::kReady) {
     health_.set_level(ssm::health_t::LEVEL_ERROR, std::string("controller ") + to_string(link_) + ": " + link_status_);
   } else if (!controller_error_.empty()) {
     health_.set_level(ssm::health_t::LEVEL_ERROR, controller_error_);
+  } else if (skew) {
+    // The monitor's commands may be judged against a wrong window: say so.
+    health_.set_level(ssm::health_t::LEVEL_WARN, *skew + "; " + describe(command_));
   } else if (command_.op == CommandOp::kStop && (command_.source == RobotCommand::Source::kWatchdog ||
                                                    command_.source == RobotCommand::Source::kStartup)) {
     health_.set_level(ssm::health_t::LEVEL_WARN, describe(command_));
   } else {
     health_.set_level(ssm::health_t::LEVEL_OK, describe(command_));
   }
-  health_.maybe_publish(now);
+  health_.maybe_publish(clock_);
 }
 
 bool BridgeApp::log_allowed(const std::string& key, TimeUs now) {
-  if (last_log_us_.size() > 256) last_log_us_.clear();
-  auto [it, inserted] = last_log_us_.try_emplace(key, now);
+  if (last_log_mono_.size() > 256) last_log_mono_.clear();
+  auto [it, inserted] = last_log_mono_.try_emplace(key, now);
   if (inserted) return true;
   if (now - it->second < 1'000'000) return false;
   it->second = now;

@@ -72,7 +72,7 @@ BridgeConfig read_bridge_config(const YAML::Node& root, const std::filesystem::p
   top.reject_unknown({"robot_bridge"});
   const config::Reader r = top.child("robot_bridge");
   if (!r.valid()) return cfg;
-  r.reject_unknown({"controller", "robot_model", "cell", "key_file", "monitor_sender", "channels",
+  r.reject_unknown({"controller", "robot_model", "cell", "signing", "command_input", "channels",
                     "heartbeat_period_s", "command_timeout_s", "auth", "restriction_hold_s",
                     "velocity_filter", "ack_timeout_s", "controller_timeout_s", "reconnect",
                     "health_rate_hz", "instance"});
@@ -98,15 +98,10 @@ BridgeConfig read_bridge_config(const YAML::Node& root, const std::filesystem::p
     else r.problem("cell", error);
   }
 
-  const std::string key_file = r.text("key_file");
-  if (!key_file.empty()) {
-    cfg.key_file = config::resolve_path(file, key_file);
-    std::string error;
-    if (const auto key = core::load_key_file(cfg.key_file, error)) cfg.key = *key;
-    else r.problem("key_file", error);
-  }
-  cfg.monitor_sender = r.text("monitor_sender");
-  if (r.has("monitor_sender") && cfg.monitor_sender.empty()) r.problem("monitor_sender", "must not be empty");
+  // Both required: an unsigned ROBOT_STATE would be rejected by the monitor,
+  // and without the monitor's key no command could ever move the robot.
+  cfg.signing = common::read_signing(r.child("signing"), file);
+  cfg.command_input = common::read_input_auth(r.child("command_input"), file);
 
   if (r.has("channels")) {
     const config::Reader ch = r.child("channels");
@@ -122,12 +117,16 @@ BridgeConfig read_bridge_config(const YAML::Node& root, const std::filesystem::p
   // The controller's watchdog (default 0.2 s) wants >= 4 heartbeats in it.
   cfg.heartbeat_period_us = seconds(r, "heartbeat_period_s", 0.05, 0.001, 0.2);
   cfg.command_timeout_us = seconds(r, "command_timeout_s", 0.1, 0.001, 5.0);
+  cfg.command_input.max_age_us = 500'000;
+  cfg.command_input.max_future_us = 200'000;
   if (r.has("auth")) {
     const config::Reader a = r.child("auth");
     a.reject_unknown({"max_age_s", "max_skew_s"});
-    cfg.auth.max_age_us = seconds(a, "max_age_s", 0.5, 0.001, 60.0);
-    cfg.auth.max_skew_us = seconds(a, "max_skew_s", 0.2, 0.0, 60.0);
+    cfg.command_input.max_age_us = seconds(a, "max_age_s", 0.5, 0.001, 60.0);
+    cfg.command_input.max_future_us = seconds(a, "max_skew_s", 0.2, 0.0, 60.0);
   }
+  // A monitor clock further ahead than the window tolerates is reported as a fault in HEALTH.
+  cfg.command_input.max_clock_skew_us = cfg.command_input.max_future_us;
   cfg.restriction_hold_us = seconds(r, "restriction_hold_s", 1.0, 0.0, 3600.0);
   if (r.has("velocity_filter")) {
     const config::Reader v = r.child("velocity_filter");

@@ -5,14 +5,15 @@
 //   robot_bridge:
 //     controller: {host: 127.0.0.1, port: 30002}
 //     robot_model: ../robots/rail7.yaml     # or  cell: ../cells/nist_testbed.yaml (its robot.model)
-//     key_file: ../keys/demo_cell.key
-//     monitor_sender: ssm_monitor
+//     signing: {sender: robot_bridge, key_file: ../keys/demo_cell.key}          # ROBOT_STATE, ROBOT_CIRCLES
+//     command_input: {sender: ssm_monitor, key_files: [../keys/demo_cell.key]}  # SSM_COMMAND
 //     ... optional timing keys with the defaults below
 #include <filesystem>
 #include <optional>
 #include <string>
 
-#include "ssm/core/command_auth.hpp"
+#include "ssm/common/auth_config.hpp"
+#include "ssm/common/signed_channel.hpp"
 #include "ssm/core/config.hpp"
 #include "ssm/core/robot_model.hpp"
 #include "ssm/core/time.hpp"
@@ -33,13 +34,14 @@ struct BridgeConfig {
   int controller_port = 0;
   std::filesystem::path robot_model_file;
   core::RobotModel model;
-  std::filesystem::path key_file;
-  core::AuthKey key{};
-  std::string monitor_sender;
+  common::SigningConfig signing;  // what ROBOT_STATE and ROBOT_CIRCLES are signed with
+  // SSM_COMMAND: the monitor's sender name, its key(s); the age window from
+  // `auth` (max_age 0.5 s; max_skew 0.2 s = max_future and the clock-skew bound).
+  common::InputAuth command_input;
+  const std::string& monitor_sender() const { return command_input.sender; }
   Channels channels;
   core::DurationUs heartbeat_period_us = 50'000;
   core::DurationUs command_timeout_us = 100'000;
-  core::AuthWindow auth;                        // max_age 0.5 s, max_skew 0.2 s
   core::DurationUs restriction_hold_us = 1'000'000;
   core::VelocityFilterParams velocity;          // tau 0.02 s, max_gap 0.5 s
   core::DurationUs ack_timeout_us = 100'000;

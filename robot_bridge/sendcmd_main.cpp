@@ -9,8 +9,10 @@
 #include <thread>
 
 #include "ssm/common/clock.hpp"
+#include "ssm/common/auth_config.hpp"
 #include "ssm/common/command_codec.hpp"
 #include "ssm/common/process.hpp"
+#include "ssm/common/signed_channel.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"robot_bridge_sendcmd: publish STOP / SLOW / RESUME on SSM_COMMAND, signed (--key) or unsigned.\n"
@@ -22,7 +24,8 @@ int main(int argc, char** argv) {
   app.add_option("--op", op, "stop | slow | resume")->check(CLI::IsMember({"stop", "slow", "resume"}))->capture_default_str();
   app.add_option("--limit", limit_m_s, "SLOW: TCP speed cap, m/s (> 0)");
   app.add_option("--sender", sender, "sender name (a RESUME must carry the bridge's monitor_sender)")->capture_default_str();
-  app.add_option("--key", key_file, "key file to sign with (64 hex digits); unsigned without it");
+  app.add_option("--key", key_file,
+                 "key file to sign with (64 hex digits, owner-only: chmod 600); unsigned (all-zero tag) without it");
   app.add_option("--reason", reason, "reason text")->capture_default_str();
   app.add_option("--seq", seq, "first sequence number (default: the current time in us, so runs never reuse one)");
   app.add_option("--rate-hz", rate_hz, "repeat at this rate (default: send once)")->check(CLI::Range(0.0, 1000.0));
@@ -41,10 +44,10 @@ int main(int argc, char** argv) {
   }
   std::optional<ssm::core::AuthKey> key;
   if (!key_file.empty()) {
-    std::string error;
-    key = ssm::core::load_key_file(key_file, error);
-    if (!key) {
-      spdlog::critical("{}", error);
+    try {
+      key = ssm::common::load_key_or_throw(key_file);
+    } catch (const std::exception& e) {
+      spdlog::critical("{}", e.what());
       return 2;
     }
   }
@@ -64,19 +67,27 @@ int main(int argc, char** argv) {
   c.speed_limit_m_s = c.op == ssm::core::CommandOp::kSlow ? limit_m_s : 0.0;
   c.reason = reason;
   c.seq = seq >= 0 ? seq : clock.now_utime();
-  const ssm::core::TimeUs start = clock.now_utime();
+  // Signed: the signer numbers the messages from c.seq + 1 (as the monitor
+  // does from its start-up time) and fills sent_utime.
+  std::optional<ssm::common::MessageSigner> signer;
+  if (key) signer.emplace(sender, *key, c.seq - 1);
+  const ssm::core::TimeUs start_mono = clock.now_mono();
   const auto period = std::chrono::microseconds(rate_hz > 0 ? static_cast<long long>(1e6 / rate_hz) : 0);
   auto next = std::chrono::steady_clock::now();
   long long sent = 0;
   for (;;) {
-    c.utime = clock.now_utime() - ssm::core::s_to_us(age_s);
-    std::optional<ssm::core::AuthTag> tag;
-    if (key) tag = ssm::core::sign_command(c, *key);
-    const ssm::ssm_command_t msg = ssm::common::encode_command(c, tag);
-    lcm.publish(channel, &msg);
+    const ssm::core::TimeUs now_utime = clock.now_utime();
+    c.utime = now_utime - ssm::core::s_to_us(age_s);
+    ssm::ssm_command_t msg = ssm::common::encode_command(c);
+    if (signer) {
+      signer->publish(lcm, channel, msg, now_utime);
+    } else {
+      msg.sent_utime = now_utime;
+      lcm.publish(channel, &msg);
+    }
     ++sent;
     if (rate_hz <= 0 || ssm::common::shutdown_requested()) break;
-    if (duration_s > 0 && ssm::core::us_to_s(clock.now_utime() - start) + 1.0 / rate_hz > duration_s) break;
+    if (duration_s > 0 && ssm::core::us_to_s(clock.now_mono() - start_mono) + 1.0 / rate_hz > duration_s) break;
     ++c.seq;
     next += period;
     std::this_thread::sleep_until(next);

@@ -9,18 +9,6 @@ namespace {
 constexpr std::size_t kMaxRestrictions = 256;  // bounded against floods of invented senders
 constexpr std::size_t kMaxReasonChars = 200;
 
-std::string snake(AuthVerdict v) {
-  switch (v) {
-    case AuthVerdict::kAccepted: return "accepted";
-    case AuthVerdict::kUnsigned: return "unsigned";
-    case AuthVerdict::kBadTag: return "bad_tag";
-    case AuthVerdict::kStale: return "stale";
-    case AuthVerdict::kFromFuture: return "from_future";
-    case AuthVerdict::kReplayed: return "replayed";
-  }
-  return "bad_tag";
-}
-
 std::string clip(const std::string& s) {
   return s.size() <= kMaxReasonChars ? s : s.substr(0, kMaxReasonChars) + "...";
 }
@@ -46,9 +34,8 @@ const char* to_string(RobotCommand::Source s) {
   return "startup";
 }
 
-CommandGate::CommandGate(GateParams params, CommandAuthenticator auth)
+CommandGate::CommandGate(GateParams params)
     : params_(std::move(params)),
-      auth_(std::move(auth)),
       startup_reason_("start-up: waiting for the first valid command from " + params_.monitor_sender) {}
 
 CommandGate::Limit CommandGate::limit_of(const CommandFields& c, const std::string& prefix) {
@@ -62,33 +49,26 @@ CommandGate::Limit CommandGate::limit_of(const CommandFields& c, const std::stri
   return {0.0, prefix + clip(c.reason)};
 }
 
-bool CommandGate::monitor_fresh(TimeUs now_us) const {
-  return monitor_ && now_us - monitor_arrival_us_ <= params_.command_timeout_us;
+bool CommandGate::monitor_fresh(TimeUs now_mono) const {
+  return monitor_ && now_mono - monitor_arrival_mono_ <= params_.command_timeout_us;
 }
 
-GateResult CommandGate::on_command(const CommandFields& c, const std::optional<AuthTag>& tag, TimeUs now_us) {
-  std::erase_if(restrictions_, [&](const auto& kv) { return kv.second.expires_us <= now_us; });
+GateResult CommandGate::on_command(const CommandFields& c, const ChannelVerdict& auth, TimeUs now_mono) {
+  std::erase_if(restrictions_, [&](const auto& kv) { return kv.second.expires_mono <= now_mono; });
 
-  std::string auth_reason;
-  if (!tag) {
-    auth_reason = "unsigned";
-  } else if (c.sender != params_.monitor_sender) {
-    auth_reason = "not_monitor";
-  } else {
-    const AuthVerdict v = auth_.check(c, tag, now_us);
-    if (v == AuthVerdict::kAccepted) {
-      monitor_ = limit_of(c, "monitor: ");
-      monitor_arrival_us_ = now_us;
-      last_accepted_us_ = now_us;
-      return {GateVerdict::kAccepted, "accepted"};
-    }
-    auth_reason = snake(v);
+  // The verifier accepts only the configured monitor's sender name.
+  if (auth.accepted) {
+    monitor_ = limit_of(c, "monitor: ");
+    monitor_arrival_mono_ = now_mono;
+    last_accepted_mono_ = now_mono;
+    return {GateVerdict::kAccepted, "accepted"};
   }
+  const std::string auth_reason = to_string(auth.rejection);
 
   // Not an authenticated monitor command: at most a restriction.
   if (c.op == CommandOp::kResume) return {GateVerdict::kRejected, auth_reason};
   Limit l = limit_of(c, clip(c.sender) + " (" + auth_reason + "): ");
-  const RobotCommand now_cmd = command(now_us);
+  const RobotCommand now_cmd = command(now_mono);
   const double in_force = now_cmd.op == CommandOp::kStop ? 0.0
                           : now_cmd.op == CommandOp::kSlow ? now_cmd.limit_m_s
                                                            : kUnlimited;
@@ -96,23 +76,23 @@ GateResult CommandGate::on_command(const CommandFields& c, const std::optional<A
   if (restrictions_.size() >= kMaxRestrictions && !restrictions_.contains(c.sender)) {
     auto soonest = restrictions_.begin();
     for (auto it = restrictions_.begin(); it != restrictions_.end(); ++it)
-      if (it->second.expires_us < soonest->second.expires_us) soonest = it;
+      if (it->second.expires_mono < soonest->second.expires_mono) soonest = it;
     restrictions_.erase(soonest);
   }
-  restrictions_[c.sender] = {std::move(l), now_us + params_.restriction_hold_us};
+  restrictions_[c.sender] = {std::move(l), now_mono + params_.restriction_hold_us};
   return {GateVerdict::kRestriction, auth_reason};
 }
 
-RobotCommand CommandGate::command(TimeUs now_us) const {
+RobotCommand CommandGate::command(TimeUs now_mono) const {
   RobotCommand out;
   double limit = 0.0;
   if (!monitor_) {
     out.source = RobotCommand::Source::kStartup;
     out.reason = startup_reason_;
-  } else if (!monitor_fresh(now_us)) {
+  } else if (!monitor_fresh(now_mono)) {
     out.source = RobotCommand::Source::kWatchdog;
     out.reason = "watchdog: no valid command from " + params_.monitor_sender + " for " +
-                 std::to_string((now_us - monitor_arrival_us_) / 1000) + " ms (timeout " +
+                 std::to_string((now_mono - monitor_arrival_mono_) / 1000) + " ms (timeout " +
                  std::to_string(params_.command_timeout_us / 1000) + " ms)";
   } else {
     out.source = RobotCommand::Source::kMonitor;
@@ -120,7 +100,7 @@ RobotCommand CommandGate::command(TimeUs now_us) const {
     out.reason = monitor_->reason;
   }
   for (const auto& [sender, r] : restrictions_) {
-    if (r.expires_us <= now_us || !(r.limit.limit_m_s < limit)) continue;
+    if (r.expires_mono <= now_mono || !(r.limit.limit_m_s < limit)) continue;
     limit = r.limit.limit_m_s;
     out.source = RobotCommand::Source::kRestriction;
     out.reason = r.limit.reason;
@@ -141,13 +121,13 @@ void CommandGate::require_fresh_command(std::string why) {
   startup_reason_ = std::move(why);
 }
 
-std::optional<TimeUs> CommandGate::next_change_us(TimeUs now_us) const {
+std::optional<TimeUs> CommandGate::next_change_us(TimeUs now_mono) const {
   std::optional<TimeUs> next;
   auto consider = [&](TimeUs t) {
-    if (t > now_us && (!next || t < *next)) next = t;
+    if (t > now_mono && (!next || t < *next)) next = t;
   };
-  if (monitor_fresh(now_us)) consider(monitor_arrival_us_ + params_.command_timeout_us + 1);
-  for (const auto& [sender, r] : restrictions_) consider(r.expires_us);
+  if (monitor_fresh(now_mono)) consider(monitor_arrival_mono_ + params_.command_timeout_us + 1);
+  for (const auto& [sender, r] : restrictions_) consider(r.expires_mono);
   return next;
 }
 

@@ -10,16 +10,17 @@ namespace {
 constexpr TimeUs kT0 = 1'700'000'000'000'000;
 constexpr DurationUs kMs = 1000;
 
-AuthKey test_key(std::uint8_t fill) {
-  AuthKey k;
-  k.fill(fill);
-  return k;
-}
-
+// The gate gets the channel verifier's verdict: these tests run the real
+// core::ChannelVerifier (the one common::SignedInput wraps) on the trailer of
+// each command, with the tag check's outcome given directly (computing tags
+// over LCM bytes is message_auth_test's and the bridge tests' business).
+// Window: 0.5 s old, 0.2 s ahead. One timeline for utime and the monotonic
+// clock unless a test steps the wall clock.
 struct Script {
-  AuthKey key = test_key(0x5a);
-  CommandGate gate{GateParams{"ssm_monitor", 100 * kMs, 1000 * kMs}, CommandAuthenticator(key, AuthWindow{})};
+  ChannelVerifier verifier{ChannelPolicy{"SSM_COMMAND", "ssm_monitor", 500 * kMs, 200 * kMs}};
+  CommandGate gate{GateParams{"ssm_monitor", 100 * kMs, 1000 * kMs}};
   std::int64_t seq = 0;
+  DurationUs wall_step_us = 0;  // now_utime = now_mono + wall_step_us
 
   static CommandFields fields(TimeUs t, std::int64_t seq, CommandOp op, double limit = 0.0,
                               std::string sender = "ssm_monitor") {
@@ -32,12 +33,17 @@ struct Script {
     c.reason = "test";
     return c;
   }
+  // The command `c` arriving at monotonic time `now` with tag outcome `tag`.
+  GateResult arrive(const CommandFields& c, TagCheck tag, TimeUs now) {
+    const ChannelVerdict v = verifier.check(Envelope{c.sender, c.seq, c.utime, tag}, now + wall_step_us, now);
+    return gate.on_command(c, v, now);
+  }
+  // Signed by the monitor, decided now on the (possibly stepped) wall clock.
   GateResult signed_cmd(TimeUs t, CommandOp op, double limit = 0.0) {
-    const CommandFields c = fields(t, ++seq, op, limit);
-    return gate.on_command(c, sign_command(c, key), t);
+    return arrive(fields(t + wall_step_us, ++seq, op, limit), TagCheck::kValid, t);
   }
   GateResult unsigned_cmd(TimeUs t, CommandOp op, double limit = 0.0, std::string sender = "ssm_monitor") {
-    return gate.on_command(fields(t, ++seq, op, limit, std::move(sender)), std::nullopt, t);
+    return arrive(fields(t + wall_step_us, ++seq, op, limit, std::move(sender)), TagCheck::kUnsigned, t);
   }
 };
 
@@ -48,6 +54,7 @@ TEST(CommandGate, StopsAtStartUpUntilTheFirstValidMonitorCommand) {
   EXPECT_EQ(c.source, RobotCommand::Source::kStartup);
   EXPECT_NE(c.reason.find("ssm_monitor"), std::string::npos);
   EXPECT_FALSE(s.gate.next_change_us(kT0));
+  EXPECT_FALSE(s.gate.last_accepted_mono());
   EXPECT_EQ(s.signed_cmd(kT0 + 5 * kMs, CommandOp::kResume).verdict, GateVerdict::kAccepted);
   EXPECT_EQ(s.gate.command(kT0 + 5 * kMs).op, CommandOp::kResume);
   EXPECT_EQ(s.gate.command(kT0 + 5 * kMs).source, RobotCommand::Source::kMonitor);
@@ -59,15 +66,11 @@ TEST(CommandGate, UnsignedResumeIsIgnoredSignedResumeIsObeyed) {
   EXPECT_EQ(r.verdict, GateVerdict::kRejected);
   EXPECT_EQ(r.reason, "unsigned");
   EXPECT_EQ(s.gate.command(kT0).op, CommandOp::kStop);
-  // A tag made with another key.
-  CommandFields c = Script::fields(kT0 + kMs, 50, CommandOp::kResume);
-  r = s.gate.on_command(c, sign_command(c, test_key(0x11)), kT0 + kMs);
+  // A tag made with another key, or a message altered in transit: no key matches.
+  r = s.arrive(Script::fields(kT0 + kMs, 50, CommandOp::kResume), TagCheck::kInvalid, kT0 + kMs);
+  EXPECT_EQ(r.verdict, GateVerdict::kRejected);
   EXPECT_EQ(r.reason, "bad_tag");
-  // Signed by the right key but altered in transit (limit raised).
-  c = Script::fields(kT0 + 2 * kMs, 51, CommandOp::kSlow, 0.2);
-  const AuthTag tag = sign_command(c, s.key);
-  c.speed_limit_m_s = 2.0;
-  r = s.gate.on_command(c, tag, kT0 + 2 * kMs);
+  r = s.arrive(Script::fields(kT0 + 2 * kMs, 51, CommandOp::kSlow, 2.0), TagCheck::kInvalid, kT0 + 2 * kMs);
   EXPECT_EQ(r.verdict, GateVerdict::kRejected);
   EXPECT_EQ(r.reason, "bad_tag");
   EXPECT_EQ(s.gate.command(kT0 + 2 * kMs).op, CommandOp::kStop);
@@ -78,27 +81,27 @@ TEST(CommandGate, UnsignedResumeIsIgnoredSignedResumeIsObeyed) {
 TEST(CommandGate, ReplayedAndStaleCommandsAreRejected) {
   Script s;
   const CommandFields c = Script::fields(kT0, 7, CommandOp::kResume);
-  const AuthTag tag = sign_command(c, s.key);
-  EXPECT_EQ(s.gate.on_command(c, tag, kT0).verdict, GateVerdict::kAccepted);
+  EXPECT_EQ(s.arrive(c, TagCheck::kValid, kT0).verdict, GateVerdict::kAccepted);
   // Monitor stops; an attacker replays the recorded RESUME.
-  const CommandFields stop = Script::fields(kT0 + 10 * kMs, 8, CommandOp::kStop);
-  EXPECT_EQ(s.gate.on_command(stop, sign_command(stop, s.key), kT0 + 10 * kMs).verdict, GateVerdict::kAccepted);
-  const GateResult r = s.gate.on_command(c, tag, kT0 + 20 * kMs);
+  EXPECT_EQ(s.arrive(Script::fields(kT0 + 10 * kMs, 8, CommandOp::kStop), TagCheck::kValid, kT0 + 10 * kMs).verdict,
+            GateVerdict::kAccepted);
+  const GateResult r = s.arrive(c, TagCheck::kValid, kT0 + 20 * kMs);
   EXPECT_EQ(r.verdict, GateVerdict::kRejected);
   EXPECT_EQ(r.reason, "replayed");
   EXPECT_EQ(s.gate.command(kT0 + 20 * kMs).op, CommandOp::kStop);
-  // A correctly signed RESUME made 0.6 s ago (window 0.5 s) is stale.
+  // A correctly signed RESUME made 0.6 s ago (window 0.5 s), or 0.48 s ahead
+  // (bound 0.2 s): outside the window.
   const CommandFields old = Script::fields(kT0 - 580 * kMs, 9, CommandOp::kResume);
-  EXPECT_EQ(s.gate.on_command(old, sign_command(old, s.key), kT0 + 20 * kMs).reason, "stale");
+  EXPECT_EQ(s.arrive(old, TagCheck::kValid, kT0 + 20 * kMs).reason, "out_of_window");
   const CommandFields future = Script::fields(kT0 + 500 * kMs, 10, CommandOp::kResume);
-  EXPECT_EQ(s.gate.on_command(future, sign_command(future, s.key), kT0 + 20 * kMs).reason, "from_future");
+  EXPECT_EQ(s.arrive(future, TagCheck::kValid, kT0 + 20 * kMs).reason, "out_of_window");
   EXPECT_EQ(s.gate.command(kT0 + 20 * kMs).op, CommandOp::kStop);
 }
 
 TEST(CommandGate, SignedResumeFromAnotherSenderIsRejected) {
   Script s;
-  CommandFields c = Script::fields(kT0, 1, CommandOp::kResume, 0, "operator");
-  EXPECT_EQ(s.gate.on_command(c, sign_command(c, s.key), kT0).reason, "not_monitor");
+  const CommandFields c = Script::fields(kT0, 1, CommandOp::kResume, 0, "operator");
+  EXPECT_EQ(s.arrive(c, TagCheck::kValid, kT0).reason, "unknown_sender");
   EXPECT_EQ(s.gate.command(kT0).op, CommandOp::kStop);
 }
 
@@ -121,7 +124,9 @@ TEST(CommandGate, StopFromAnyoneIsObeyedAndHeldThenExpires) {
   EXPECT_EQ(s.gate.command(kT0 + 1010 * kMs).op, CommandOp::kResume);
   // A STOP that claims to be the monitor's but is replayed is still a STOP.
   const CommandFields stop = Script::fields(kT0 + 1000 * kMs, 1, CommandOp::kStop);
-  EXPECT_EQ(s.gate.on_command(stop, sign_command(stop, s.key), kT0 + 1000 * kMs).reason, "replayed");
+  const GateResult replayed = s.arrive(stop, TagCheck::kValid, kT0 + 1000 * kMs);
+  EXPECT_EQ(replayed.verdict, GateVerdict::kRestriction);
+  EXPECT_EQ(replayed.reason, "replayed");
   EXPECT_EQ(s.gate.command(kT0 + 1000 * kMs).op, CommandOp::kStop);
 }
 
@@ -194,6 +199,26 @@ TEST(CommandGate, FloodOfInventedSendersStaysBoundedAndStopped) {
   s.signed_cmd(kT0, CommandOp::kResume);
   for (int k = 0; k < 2000; ++k) s.unsigned_cmd(kT0 + k, CommandOp::kStop, 0, "s" + std::to_string(k));
   EXPECT_EQ(s.gate.command(kT0 + 2000).op, CommandOp::kStop);
+}
+
+// The watchdog and the holds run on the monotonic arrival times: the bridge's
+// wall clock stepping 10 s back or forward (NTP) changes nothing.
+TEST(CommandGate, WallClockStepsMoveNeitherTheWatchdogNorTheHold) {
+  for (const DurationUs step : {-10'000 * kMs, 10'000 * kMs}) {
+    Script s;
+    s.signed_cmd(kT0, CommandOp::kResume);
+    s.unsigned_cmd(kT0 + 10 * kMs, CommandOp::kSlow, 0.2, "operator");  // held until kT0 + 1010 ms
+    s.wall_step_us = step;  // both hosts' wall clocks step (the monitor's stamps follow)
+    EXPECT_EQ(s.signed_cmd(kT0 + 50 * kMs, CommandOp::kResume).verdict, GateVerdict::kAccepted) << step;
+    EXPECT_EQ(s.gate.command(kT0 + 150 * kMs).op, CommandOp::kSlow) << step;
+    EXPECT_EQ(s.gate.command(kT0 + 150 * kMs + 1).op, CommandOp::kStop) << step;
+    EXPECT_EQ(s.gate.command(kT0 + 150 * kMs + 1).source, RobotCommand::Source::kWatchdog) << step;
+    EXPECT_EQ(s.gate.last_accepted_mono(), kT0 + 50 * kMs) << step;
+    // The restriction still ends 1 s after the operator's SLOW, not 10 s off.
+    for (int k = 4; k <= 20; ++k) s.signed_cmd(kT0 + k * 50 * kMs, CommandOp::kResume);
+    EXPECT_EQ(s.gate.command(kT0 + 1009 * kMs).op, CommandOp::kSlow) << step;
+    EXPECT_EQ(s.gate.command(kT0 + 1010 * kMs).op, CommandOp::kResume) << step;
+  }
 }
 
 }  // namespace

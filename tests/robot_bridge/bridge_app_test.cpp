@@ -12,6 +12,7 @@
 #include "common/health_test_util.hpp"
 #include "robot_bridge/lcm_convert.hpp"
 #include "ssm/common/command_codec.hpp"
+#include "ssm/common/signed_channel.hpp"
 #include "ssm/core/robot_model.hpp"
 #include "ssm/health_t.hpp"
 
@@ -44,16 +45,35 @@ class BridgeTest : public ::testing::Test {
     cfg.controller_host = "127.0.0.1";
     cfg.controller_port = ctl.port();
     cfg.model = model;
-    cfg.key = test_key();
-    cfg.monitor_sender = kMonitor;
+    cfg.signing.sender = "robot_bridge";
+    cfg.signing.key = test_key();
+    cfg.command_input.sender = kMonitor;
+    cfg.command_input.keys = {test_key()};
+    cfg.command_input.max_age_us = 500'000;
+    cfg.command_input.max_future_us = 200'000;
+    cfg.command_input.max_clock_skew_us = 200'000;
     cfg.velocity.tau_s = 0.0;  // raw differences: velocities are exact in the test
     cfg.health_rate_hz = 10.0;
     cfg.instance = "rail7";
     return cfg;
   }
 
-  void on_state(const lcm::ReceiveBuffer*, const std::string&, const ssm::robot_state_t* m) { states.push_back(*m); }
-  void on_circles(const lcm::ReceiveBuffer*, const std::string&, const ssm::robot_circles_t* m) {
+  // Every ROBOT_STATE and ROBOT_CIRCLES must carry a valid tag as robot_bridge.
+  bool signed_by_bridge(const lcm::ReceiveBuffer* rbuf, const std::string& sender) const {
+    const std::vector<core::AuthKey> keys{test_key()};
+    return sender == "robot_bridge" &&
+           common::check_bytes(rbuf->data, rbuf->data_size, keys) == core::TagCheck::kValid;
+  }
+  void on_state(const lcm::ReceiveBuffer* rbuf, const std::string&, const ssm::robot_state_t* m) {
+    EXPECT_TRUE(signed_by_bridge(rbuf, m->sender));
+    EXPECT_GT(m->sender_seq, last_out_seq);
+    last_out_seq = m->sender_seq;
+    states.push_back(*m);
+  }
+  void on_circles(const lcm::ReceiveBuffer* rbuf, const std::string&, const ssm::robot_circles_t* m) {
+    EXPECT_TRUE(signed_by_bridge(rbuf, m->sender));
+    EXPECT_GT(m->sender_seq, last_out_seq);
+    last_out_seq = m->sender_seq;
     circles.push_back(*m);
   }
   void on_health(const lcm::ReceiveBuffer*, const std::string&, const ssm::health_t* m) {
@@ -107,10 +127,11 @@ class BridgeTest : public ::testing::Test {
     ctl.send(rl::format(state_at(tcp_x, speed, override, m)));
   }
 
-  // Publishes an SSM_COMMAND; signed with the test key unless `key` is empty.
+  // Publishes an SSM_COMMAND as the monitor does (MessageSigner over the LCM
+  // encoding, sender_seq `seq`), or unsigned (all-zero tag) when !sign.
   void command(core::CommandOp op, bool sign = true, std::string sender = kMonitor, double limit = 0.0,
                core::DurationUs age_us = 0, std::optional<std::int64_t> seq = std::nullopt,
-               std::optional<core::AuthKey> key = test_key()) {
+               core::AuthKey key = test_key()) {
     core::CommandFields c;
     c.utime = clock.now_utime() - age_us;
     c.seq = seq ? *seq : ++monitor_seq;
@@ -118,10 +139,13 @@ class BridgeTest : public ::testing::Test {
     c.op = op;
     c.speed_limit_m_s = limit;
     c.reason = "test";
-    std::optional<core::AuthTag> tag;
-    if (sign && key) tag = core::sign_command(c, *key);
-    const ssm::ssm_command_t msg = common::encode_command(c, tag);
-    lcm.publish("SSM_COMMAND", &msg);
+    ssm::ssm_command_t msg = common::encode_command(c);
+    if (sign) {
+      common::MessageSigner signer(c.sender, key, c.seq - 1);
+      signer.publish(lcm, "SSM_COMMAND", msg, clock.now_utime());
+    } else {
+      lcm.publish("SSM_COMMAND", &msg);
+    }
     pump();
   }
 
@@ -140,6 +164,7 @@ class BridgeTest : public ::testing::Test {
   std::vector<ssm::robot_circles_t> circles;
   std::vector<ssm::health_t> health;
   std::int64_t monitor_seq = 100;
+  std::int64_t last_out_seq = 0;
   std::int64_t state_seq = 0;
   double controller_time_s = 500.0;
 };
@@ -224,10 +249,12 @@ TEST_F(BridgeTest, UnsignedStaleReplayedAndForgedResumesAreRejectedAndReported) 
 
   auto& h = app->health();
   EXPECT_EQ(h.counter("rejected_unsigned"), 1.0);
-  EXPECT_EQ(h.counter("rejected_stale"), 1.0);
+  EXPECT_EQ(h.counter("rejected_out_of_window"), 1.0);
   EXPECT_EQ(h.counter("rejected_bad_tag"), 1.0);
-  EXPECT_EQ(h.counter("rejected_not_monitor"), 1.0);
+  EXPECT_EQ(h.counter("rejected_unknown_sender"), 1.0);
   EXPECT_EQ(h.counter("rejected_replayed"), 1.0);
+  EXPECT_EQ(h.counter("commands_ignored"), 5.0);
+  EXPECT_EQ(h.counter("commands_accepted"), 2.0);
 
   // And they are in the published HEALTH.
   clock.advance_us(200'000);
@@ -245,6 +272,8 @@ TEST_F(BridgeTest, StopFromAnyoneIsObeyed) {
   ASSERT_TRUE(pump_until([&] { return last_command() == "STOP"; }));
   EXPECT_EQ(app->command().source, core::RobotCommand::Source::kRestriction);
   EXPECT_EQ(app->health().counter("commands_restriction"), 1.0);
+  EXPECT_EQ(app->health().counter("rejected_unsigned"), 1.0);  // counted, yet obeyed
+  EXPECT_EQ(app->health().counter("commands_ignored"), 0.0);
   // The monitor's RESUME cannot lift it early.
   advance_ms(40);
   command(core::CommandOp::kResume);
@@ -272,6 +301,51 @@ TEST_F(BridgeTest, MonitorSilenceLongerThanTheTimeoutSendsStop) {
   command(core::CommandOp::kResume);
   ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
 }
+
+// The watchdog runs on the monotonic clock: the host's wall clock stepping 10 s
+// back (which an epoch watchdog would read as 10 s of grace) or 10 s forward
+// (read as an instant timeout, and as a silent controller) while the monitor
+// falls silent changes nothing: STOP exactly after command_timeout (100 ms).
+// The published stamps follow the stepped wall clock.
+class BridgeWallStepTest : public BridgeTest, public ::testing::WithParamInterface<core::DurationUs> {};
+
+TEST_P(BridgeWallStepTest, StopsAfterTheTimeoutOnTheMonotonicClock) {
+  const core::DurationUs step_us = GetParam();
+  connect_ready();
+  for (int i = 0; i < 5; ++i) {  // the monitor's 20 Hz RESUMEs
+    send_state(0.0);
+    command(core::CommandOp::kResume);
+    advance_ms(50);
+    controller_time_s += 0.05;  // the controller's clock runs steadily
+  }
+  send_state(0.0);
+  command(core::CommandOp::kResume);  // the last one; the monitor falls silent
+  ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
+  clock.step_utime(step_us);
+  for (int i = 0; i < 10; ++i) {
+    send_state(0.0);
+    advance_ms(10);
+    controller_time_s += 0.01;
+    ASSERT_EQ(last_command(), "RESUME") << "after " << (i + 1) * 10 << " ms";
+  }
+  EXPECT_EQ(app->link(), BridgeApp::Link::kReady);
+  advance_ms(1);  // 101 ms of monotonic time since the last command
+  ASSERT_TRUE(pump_until([&] { return last_command() == "STOP"; }));
+  EXPECT_EQ(app->command().source, core::RobotCommand::Source::kWatchdog);
+  EXPECT_EQ(app->health().counter("watchdog_trips"), 1.0);
+  EXPECT_EQ(app->link(), BridgeApp::Link::kReady);
+  EXPECT_EQ(app->health().counter("disconnects"), 0.0);
+  // ROBOT_STATE is stamped on the (stepped) wall clock.
+  send_state(0.0);
+  const std::size_t n = states.size();
+  ASSERT_TRUE(pump_until([&] { return states.size() > n; }));
+  EXPECT_NEAR(static_cast<double>(states.back().utime - clock.now_utime()), 0.0, 20'000.0);
+  // The monitor speaks again (its stamps on the stepped clock too): it moves again.
+  command(core::CommandOp::kResume);
+  ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
+}
+
+INSTANTIATE_TEST_SUITE_P(BackAndForward, BridgeWallStepTest, ::testing::Values(-10'000'000, 10'000'000));
 
 TEST_F(BridgeTest, AfterItsOwnStallTheBridgeSendsTheCommandInForceAgain) {
   connect_ready();

@@ -1,24 +1,25 @@
 #pragma once
-// The one ssm_command_t <-> core::CommandFields codec, shared by the monitor
-// (publishes), the bridge (receives) and robot_bridge_sendcmd. Authentication
-// is not the codec's business: the trailer (sender, sender_seq, sent_utime,
-// auth_tag) is filled and signed by common::MessageSigner and checked on the
-// received bytes by common::SignedInput (docs/authentication.md); the codec
-// only copies sender and sender_seq into the fields for logs and the gate.
+// The one ssm_command_t <-> core::CommandFields conversion, shared by the
+// monitor (publishes), the bridge (receives) and robot_bridge_sendcmd. No
+// authentication here: the message is signed and verified like every safety
+// message, over its LCM encoding (common/signed_channel.hpp: MessageSigner
+// fills the trailer and the tag, SignedInput checks them).
 #include "ssm/core/command_auth.hpp"
 #include "ssm/ssm_command_t.hpp"
 
 namespace ssm::common {
 
 struct DecodedCommand {
-  core::CommandFields fields;
-  bool op_known = true;  // false: an op outside OP_*, read as STOP
+  core::CommandFields fields;  // sender and seq as the trailer claims them
+  bool op_known = true;        // false: an op outside OP_*, read as STOP
 };
 
-// An unknown op becomes STOP (fail closed).
+// An unknown op becomes STOP (fail closed): it can never move the robot.
 DecodedCommand decode_command(const ssm::ssm_command_t& msg);
 
-// The command fields; the trailer stays empty (unsigned) until a MessageSigner signs it.
+// The command fields, and the trailer's sender and sender_seq from c.sender
+// and c.seq (a MessageSigner overwrites both when it signs); sent_utime =
+// c.utime and an all-zero auth_tag (unsigned).
 ssm::ssm_command_t encode_command(const core::CommandFields& c);
 
 }  // namespace ssm::common

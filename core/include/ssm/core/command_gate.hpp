@@ -1,14 +1,19 @@
 #pragma once
 // What the bridge commands the robot, from the SSM_COMMAND messages it
-// receives (SPEC sections 6 and 13). Pure: time is an argument.
+// receives. Pure: time is an argument, always the MONOTONIC arrival time
+// (`now_mono`), so that a wall-clock step can neither stretch nor cut the
+// watchdog or a restriction's hold.
 //
 // Rules:
 // - The monitor's command (RESUME, SLOW limit, STOP) is followed only when it
-//   is authenticated: valid HMAC tag, configured sender, inside the time
-//   window, sequence number above the last accepted one.
+//   is authenticated: the caller's channel verifier (core/channel_auth.hpp,
+//   common::SignedInput) accepted it, i.e. valid HMAC tag, the configured
+//   monitor as sender, utime inside the age window, sender_seq above the
+//   last accepted one.
 // - Watchdog: no authenticated monitor command for longer than the timeout
-//   (measured at arrival, since hosts' clocks differ) means STOP. At start-up,
-//   and after require_fresh_command() (reconnect), STOP until the next one.
+//   (measured at arrival on the monotonic clock, since hosts' clocks differ)
+//   means STOP. At start-up, and after require_fresh_command() (reconnect),
+//   STOP until the next one.
 // - Anyone may restrict: a STOP, or a SLOW below the limit in force, from any
 //   sender, signed or not, is obeyed as a restriction that holds for
 //   restriction_hold after that sender's last such message. A restriction
@@ -23,6 +28,7 @@
 #include <optional>
 #include <string>
 
+#include "ssm/core/channel_auth.hpp"
 #include "ssm/core/command_auth.hpp"
 #include "ssm/core/time.hpp"
 
@@ -56,31 +62,33 @@ enum class GateVerdict {
 
 struct GateResult {
   GateVerdict verdict = GateVerdict::kRejected;
-  // For kRejected: "unsigned", "bad_tag", "stale", "from_future", "replayed",
-  // "not_monitor" (signed RESUME/raise from another sender). For the others
-  // the authentication outcome, e.g. "unsigned" for an unsigned STOP.
+  // "accepted" for kAccepted; otherwise the verifier's rejection name
+  // (core::to_string(Rejection): "unsigned", "bad_tag", "unknown_sender",
+  // "replayed", "out_of_window"), e.g. "unsigned" for an obeyed unsigned STOP.
   std::string reason;
 };
 
 class CommandGate {
  public:
-  CommandGate(GateParams params, CommandAuthenticator auth);
+  explicit CommandGate(GateParams params);
 
-  GateResult on_command(const CommandFields& c, const std::optional<AuthTag>& tag, TimeUs now_us);
+  // `auth`: the channel verifier's verdict on this message. `now_mono`: its
+  // arrival on the monotonic clock (not before the previous call's).
+  GateResult on_command(const CommandFields& c, const ChannelVerdict& auth, TimeUs now_mono);
 
-  // The command in force at now_us (now_us not before the last on_command).
-  RobotCommand command(TimeUs now_us) const;
+  // The command in force at now_mono (not before the last on_command).
+  RobotCommand command(TimeUs now_mono) const;
 
   // Forgets the monitor's command: STOP until the next authenticated one.
   void require_fresh_command(std::string why);
 
-  // The earliest time after now_us at which command() may change by itself
-  // (watchdog expiry, a restriction running out); nothing if none.
-  std::optional<TimeUs> next_change_us(TimeUs now_us) const;
+  // The earliest monotonic time after now_mono at which command() may change
+  // by itself (watchdog expiry, a restriction running out); nothing if none.
+  std::optional<TimeUs> next_change_us(TimeUs now_mono) const;
 
   const GateParams& params() const { return params_; }
-  // Arrival of the last authenticated monitor command (for HEALTH).
-  std::optional<TimeUs> last_accepted_us() const { return last_accepted_us_; }
+  // Monotonic arrival of the last authenticated monitor command (for HEALTH).
+  std::optional<TimeUs> last_accepted_mono() const { return last_accepted_mono_; }
 
  private:
   struct Limit {
@@ -89,19 +97,18 @@ class CommandGate {
   };
   struct Restriction {
     Limit limit;
-    TimeUs expires_us;
+    TimeUs expires_mono;
   };
   static constexpr double kUnlimited = std::numeric_limits<double>::infinity();
-  bool monitor_fresh(TimeUs now_us) const;
+  bool monitor_fresh(TimeUs now_mono) const;
   static Limit limit_of(const CommandFields& c, const std::string& prefix);
 
   GateParams params_;
-  CommandAuthenticator auth_;
   std::optional<Limit> monitor_;     // last authenticated monitor command
-  TimeUs monitor_arrival_us_ = 0;
-  std::optional<TimeUs> last_accepted_us_;
+  TimeUs monitor_arrival_mono_ = 0;
+  std::optional<TimeUs> last_accepted_mono_;
   std::string startup_reason_;
-  std::map<std::string, Restriction> restrictions_;  // by sender
+  std::map<std::string, Restriction> restrictions_;  // by claimed sender; expiry on the monotonic clock
 };
 
 }  // namespace ssm::core
