@@ -4,6 +4,7 @@
 
 #include "lcm_convert.hpp"
 #include "ssm/common/process.hpp"
+#include "tracker_app.hpp"
 
 namespace ssm::tracker {
 
@@ -14,7 +15,8 @@ BackgroundRecording::BackgroundRecording(lcm::LCM& lcm, const common::Clock& clo
       cfg_(cfg),
       frames_(frames),
       recorder_(cfg.cell),
-      health_(lcm, "tracker", "record-background", cfg.health_rate_hz, cfg.channels.health) {
+      health_(lcm, "tracker", "record-background", cfg.health_rate_hz, cfg.channels.health),
+      inputs_(make_scan_inputs(cfg_, &health_)) {
   for (const auto& s : cfg_.cell.scanners)
     subs_.push_back(lcm_.subscribe(cfg_.scan_channel(s.id), &BackgroundRecording::on_message, this));
   health_.set_level(ssm::health_t::LEVEL_WARN, "recording background (not tracking)");
@@ -33,9 +35,19 @@ void BackgroundRecording::on_message(const lcm::ReceiveBuffer* rbuf, const std::
     return;
   }
   const core::ScannerConfig* sc = nullptr;
-  for (const auto& s : cfg_.cell.scanners)
-    if (cfg_.scan_channel(s.id) == channel) sc = &s;
+  std::size_t index = 0;
+  for (std::size_t i = 0; i < cfg_.cell.scanners.size(); ++i)
+    if (cfg_.scan_channel(cfg_.cell.scanners[i].id) == channel) {
+      sc = &cfg_.cell.scanners[i];
+      index = i;
+    }
   if (!sc) return;
+  common::SignedInput& input = *inputs_[index];
+  if (!input.accept(rbuf, msg, clock_)) {   // counted and logged ("rogue") by the input
+    ++rejected_;
+    return;
+  }
+  msg.utime = input.to_local(msg.utime, clock_.now_mono());
   const core::Scan scan = to_scan(msg);
   std::string reason;
   if (msg.scanner_id != sc->id) reason = "scanner_id '" + msg.scanner_id + "'";
@@ -56,17 +68,18 @@ void BackgroundRecording::on_message(const lcm::ReceiveBuffer* rbuf, const std::
 void BackgroundRecording::step(int timeout_ms) {
   lcm_.handleTimeout(timeout_ms);
   health_.set("frames_recorded", recorder_.min_frames());
-  health_.maybe_publish(clock_.now_utime());
+  for (const auto& in : inputs_) in->report(health_, clock_.now_mono());
+  health_.maybe_publish(clock_);
 }
 
 int BackgroundRecording::run(const std::filesystem::path& file) {
-  const core::TimeUs start = clock_.now_utime();
+  const core::TimeUs start_mono = clock_.now_mono();
   while (!done()) {
     if (common::shutdown_requested()) {
       spdlog::error("interrupted after {} of {} frames; no background written", recorder_.min_frames(), frames_);
       return 1;
     }
-    if (core::us_to_s(clock_.now_utime() - start) > cfg_.record_timeout_s) {
+    if (core::us_to_s(clock_.now_mono() - start_mono) > cfg_.record_timeout_s) {
       std::string got;
       for (const auto& s : cfg_.cell.scanners)
         got += " " + s.id + "=" + std::to_string(recorder_.frames(s.id));

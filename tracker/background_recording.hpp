@@ -1,15 +1,20 @@
 #pragma once
 // tracker --record-background FILE --frames N: records the empty cell from the
 // live SCAN_<id> channels (nearest echo per beam over N scans of every
-// scanner), writes FILE with the scanner geometry, exits 0. Bad scans
-// (failed checks, repeated stamps) are skipped and counted; publishes HEALTH.
+// scanner), writes FILE with the scanner geometry, exits 0. Scans that fail
+// verification (the same scans:/auth: as tracking) are rejected and counted
+// like bad scans (failed checks, repeated stamps): none enters the
+// background. Publishes HEALTH; the timeout runs on the monotonic clock.
 #include <lcm/lcm-cpp.hpp>
 
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <vector>
 
 #include "ssm/common/clock.hpp"
 #include "ssm/common/health.hpp"
+#include "ssm/common/signed_channel.hpp"
 #include "ssm/core/background.hpp"
 #include "tracker_config.hpp"
 
@@ -35,6 +40,7 @@ class BackgroundRecording {
   int frames_;
   core::BackgroundRecorder recorder_;
   common::HealthReporter health_;
+  std::vector<std::unique_ptr<common::SignedInput>> inputs_;   // by scanner index
   std::vector<lcm::Subscription*> subs_;
   std::map<std::string, core::TimeUs> last_stamp_;
   double rejected_ = 0;

@@ -65,4 +65,35 @@ void add_polygons(ssm::occlusion_map_t& m, const std::vector<core::Polygon>& pol
   m.npolygons = static_cast<int32_t>(m.polygons.size());
 }
 
+ssm::track_list_t to_track_list(const TrackListHeader& h, const core::Frame* frame,
+                                const std::vector<core::Track>& tracks) {
+  ssm::track_list_t m{};
+  m.utime = h.utime;
+  m.tracker_name = h.tracker_name;
+  m.seq = h.seq;
+  m.status = h.status;
+  m.status_text = h.status_text;
+  if (frame)
+    for (const auto& scan : frame->scans)
+      if (scan) {
+        m.scan_ids.push_back(scan->scanner_id);
+        m.scan_utimes.push_back(scan->stamp_us);
+      }
+  m.nscans = static_cast<int32_t>(m.scan_ids.size());
+  for (const auto& t : tracks) m.tracks.push_back(to_track_msg(t, h.utime));
+  m.ntracks = static_cast<int32_t>(m.tracks.size());
+  return m;
+}
+
+ssm::occlusion_map_t to_occlusion_map(core::TimeUs utime, const std::string& tracker_name,
+                                      const std::vector<core::Polygon>& static_polys,
+                                      const std::vector<core::Polygon>& dynamic_polys) {
+  ssm::occlusion_map_t o{};
+  o.utime = utime;
+  o.tracker_name = tracker_name;
+  add_polygons(o, static_polys, ssm::polygon_t::KIND_STATIC);
+  add_polygons(o, dynamic_polys, ssm::polygon_t::KIND_DYNAMIC);
+  return o;
+}
+
 }  // namespace ssm::tracker

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "ssm/core/cell_config.hpp"
+#include "ssm/core/frame_assembler.hpp"
 #include "ssm/core/scan.hpp"
 #include "ssm/core/track_manager.hpp"
 #include "ssm/laser_scan_t.hpp"
@@ -24,5 +25,24 @@ ssm::laser_scan_t to_scan_msg(const core::Scan& scan, const core::ScannerConfig&
 ssm::track_t to_track_msg(const core::Track& t, core::TimeUs stamp_us);
 
 void add_polygons(ssm::occlusion_map_t& m, const std::vector<core::Polygon>& polys, int8_t kind);
+
+// What a TRACKS message says besides its tracks.
+struct TrackListHeader {
+  core::TimeUs utime = 0;     // the frame's stamp, or now for a FAULT list without a frame
+  std::string tracker_name;
+  int32_t seq = 0;
+  int8_t status = ssm::track_list_t::STATUS_OK;
+  std::string status_text;
+};
+
+// The one place a track_list_t is built (the trailer is the signer's): the
+// frame's scans (none when `frame` is null) and `tracks` aged at h.utime.
+ssm::track_list_t to_track_list(const TrackListHeader& h, const core::Frame* frame,
+                                const std::vector<core::Track>& tracks);
+
+// The one place an occlusion_map_t is built.
+ssm::occlusion_map_t to_occlusion_map(core::TimeUs utime, const std::string& tracker_name,
+                                      const std::vector<core::Polygon>& static_polys,
+                                      const std::vector<core::Polygon>& dynamic_polys);
 
 }  // namespace ssm::tracker

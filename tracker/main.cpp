@@ -21,14 +21,17 @@ int main(int argc, char** argv) {
       "SSM tracker (SPEC section 5): subscribes to SCAN_<id> of every scanner of the cell, publishes\n"
       "TRACKS (humans as circles with covariance, status OK/DEGRADED/FAULT), OCCLUSION (static and\n"
       "dynamic occluded polygons) and HEALTH. Refuses to start without a background recorded for the\n"
-      "cell's scanner geometry; record one with --record-background FILE --frames N on an empty cell."};
+      "cell's scanner geometry; record one with --record-background FILE --frames N on an empty cell.\n"
+      "Every scan is verified (config scans:/auth:), TRACKS and OCCLUSION are signed (config signing:)."};
   common::CommonOptions common_opts;
   std::string config_file, cell_file, impl, tracks_channel, occlusion_channel, background_file, record_file;
   int frames = 0;
   app.add_option("--config", config_file, "tracker configuration (e.g. config/tracker/nist.yaml)")->required();
   app.add_option("--cell", cell_file, "cell config or scenario file (its cell: section) replacing the config's cell");
   app.add_option("--impl", impl, "implementation: " + impl_list + " (default: the config's impl, else legs)");
-  app.add_option("--tracks-channel", tracks_channel, "output channel for track_list_t (default: config, TRACKS)");
+  app.add_option("--tracks-channel", tracks_channel,
+                 "output channel for track_list_t (default: config, TRACKS); a second tracker for comparison runs "
+                 "on another channel (the monitor acts only on its configured channel and sender)");
   app.add_option("--occlusion-channel", occlusion_channel,
                  "output channel for occlusion_map_t (default: config, OCCLUSION)");
   app.add_option("--background", background_file, "background file (default: the config's background)");
@@ -90,8 +93,8 @@ int main(int argc, char** argv) {
   try {
     const core::Background bg = tracker::load_matching_background(cfg.background_file, cfg.cell);
     tracker::TrackerApp tracker_app(lcm, clock, cfg, bg, impls.create(cfg.impl, cfg.pipeline.cluster));
-    spdlog::info("tracker '{}' publishing {} and {} ({} scanners, background of {} frames)", cfg.impl,
-                 cfg.channels.tracks, cfg.channels.occlusion, cfg.cell.scanners.size(), bg.frames);
+    spdlog::info("tracker '{}' publishing {} and {} signed as '{}' ({} scanners, background of {} frames)", cfg.impl,
+                 cfg.channels.tracks, cfg.channels.occlusion, cfg.signing.sender, cfg.cell.scanners.size(), bg.frames);
     return tracker_app.run();
   } catch (const config::ConfigError& e) {
     spdlog::critical("refusing to start:\n{}", e.what());

@@ -1,6 +1,7 @@
 #include "tracker_config.hpp"
 
 #include "ssm/core/config.hpp"
+#include "ssm/core/key_file.hpp"
 
 namespace ssm::tracker {
 
@@ -23,7 +24,77 @@ int positive_int_or(const config::Reader& r, std::string_view key, int fallback)
   return static_cast<int>(v);
 }
 
+// `scans:` {key_files, senders}; senders are checked against the cell later.
+void read_scan_auth(const config::Reader& r, const std::filesystem::path& file, ScanAuth& a) {
+  if (!r.valid()) return;
+  r.reject_unknown({"key_files", "senders"});
+  const YAML::Node files = r.node()["key_files"];
+  if (!files) {
+    r.problem("key_files", "missing");
+  } else if (!files.IsSequence() || files.size() < 1 || files.size() > 2) {
+    r.problem("key_files", "must list one key file, or two during a key changeover");
+  } else {
+    for (std::size_t i = 0; i < files.size(); ++i) {
+      const std::string key = "key_files[" + std::to_string(i) + "]";
+      const std::string name = files[i].IsScalar() ? files[i].as<std::string>() : std::string();
+      if (name.empty()) {
+        r.problem(key, "must be a file name");
+        continue;
+      }
+      std::string error;
+      if (const auto k = core::load_key_file(config::resolve_path(file, name), error))
+        a.keys.push_back(*k);
+      else
+        r.problem(key, error);
+    }
+  }
+  const YAML::Node senders = r.node()["senders"];
+  if (!senders) {
+    r.problem("senders", "missing (scanner id -> sender name, e.g. {left: scanner_left})");
+  } else if (!senders.IsMap()) {
+    r.problem("senders", "must map scanner ids to sender names, e.g. {left: scanner_left}");
+  } else {
+    for (const auto& kv : senders) {
+      const std::string id = kv.first.as<std::string>();
+      const std::string name = kv.second.IsScalar() ? kv.second.as<std::string>() : std::string();
+      if (name.empty())
+        r.problem("senders." + id, "must be a sender name");
+      else
+        a.senders[id] = name;
+    }
+  }
+}
+
+// `auth:` {max_age_s, max_future_s, max_clock_skew_s, hold_s}: all required.
+void read_auth_windows(const config::Reader& r, ScanAuth& a) {
+  if (!r.valid()) return;
+  r.reject_unknown({"max_age_s", "max_future_s", "max_clock_skew_s", "hold_s"});
+  const auto required_positive = [&](const char* key, double& out) {
+    if (!r.has(key)) {
+      r.problem(key, "missing");
+      return;
+    }
+    out = r.number(key);
+    r.require_positive(key, out);
+  };
+  required_positive("max_age_s", a.max_age_s);
+  required_positive("max_future_s", a.max_future_s);
+  required_positive("max_clock_skew_s", a.max_clock_skew_s);
+  required_positive("hold_s", a.hold_s);
+}
+
 }  // namespace
+
+common::InputAuth TrackerConfig::scan_input_auth(const std::string& scanner_id) const {
+  common::InputAuth a;
+  const auto it = scan_auth.senders.find(scanner_id);
+  a.sender = it != scan_auth.senders.end() ? it->second : std::string();
+  a.keys = scan_auth.keys;
+  a.max_age_us = core::s_to_us(scan_auth.max_age_s);
+  a.max_future_us = core::s_to_us(scan_auth.max_future_s);
+  a.max_clock_skew_us = core::s_to_us(scan_auth.max_clock_skew_s);
+  return a;
+}
 
 core::PipelineParams read_pipeline_params(const config::Reader& r) {
   core::PipelineParams p;
@@ -95,7 +166,8 @@ TrackerConfig load_tracker_config(const std::filesystem::path& file,
   if (root) {
     config::Reader r(*root, "", errors);
     r.reject_unknown({"cell", "background", "impl", "channels", "assembler", "scan_check",
-                      "fault_period_s", "health_rate_hz", "record_timeout_s", "pipeline"});
+                      "fault_period_s", "health_rate_hz", "record_timeout_s", "pipeline", "scans", "auth",
+                      "signing"});
     if (cell_file) {
       // A cell config or a scenario: both carry a `cell:` section (mapping or path).
       config::Errors cell_errors;
@@ -135,6 +207,23 @@ TrackerConfig load_tracker_config(const std::filesystem::path& file,
     r.require_range("health_rate_hz", cfg.health_rate_hz, 1.0, 10.0);
     cfg.record_timeout_s = positive_or(r, "record_timeout_s", cfg.record_timeout_s);
     if (r.has("pipeline")) cfg.pipeline = read_pipeline_params(r.child("pipeline"));
+    // Authentication: no defaults (a tracker that accepted anything would be a hole in the cell).
+    {
+      const auto sr = r.child("scans");
+      read_scan_auth(sr, file, cfg.scan_auth);
+      if (sr.valid() && sr.has("senders")) {
+        for (const auto& s : cfg.cell.scanners)
+          if (!cfg.scan_auth.senders.count(s.id))
+            sr.problem("senders." + s.id, "missing: every scanner of the cell needs its accepted sender");
+        for (const auto& [id, name] : cfg.scan_auth.senders) {
+          bool known = false;
+          for (const auto& s : cfg.cell.scanners) known = known || s.id == id;
+          if (!known) sr.problem("senders." + id, "no scanner '" + id + "' in the cell");
+        }
+      }
+    }
+    read_auth_windows(r.child("auth"), cfg.scan_auth);
+    cfg.signing = common::read_signing(r.child("signing"), file);
   }
   if (!errors.empty()) throw config::ConfigError(file.string(), std::move(errors));
   return cfg;

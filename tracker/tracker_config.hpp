@@ -11,6 +11,11 @@
 //   fault_period_s: 0.04                 # FAULT lists while every scanner is silent
 //   health_rate_hz: 2
 //   record_timeout_s: 30                 # --record-background gives up after this
+//   scans:                               # required: who may send each scanner's scans
+//     key_files: [../keys/demo_cell.key] # one, or two during a key changeover
+//     senders: {left: scanner_left, right: scanner_right}   # every scanner of the cell
+//   auth: {max_age_s: 2.0, max_future_s: 0.2, max_clock_skew_s: 0.05, hold_s: 1.0}   # required
+//   signing: {sender: tracker, key_file: ../keys/demo_cell.key}                       # required
 //   pipeline:                            # every key optional, defaults as in core
 //     background_tolerance_m, occlusion_every_n_frames,
 //     cluster: {jump_m, max_gap_beams, cluster_tolerance_m, max_points}
@@ -21,8 +26,13 @@
 //              tentative_timeout_s, radius_smoothing}
 //     occlusion: {same_range_m, max_merge_span_rad, min_area_m2}
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "ssm/common/auth_config.hpp"
+#include "ssm/common/signed_channel.hpp"
 
 #include "ssm/core/cell_config.hpp"
 #include "ssm/core/frame_assembler.hpp"
@@ -37,6 +47,16 @@ struct TrackerChannels {
   std::string health = "HEALTH";
 };
 
+// How scans are authenticated (docs/authentication.md).
+struct ScanAuth {
+  std::vector<core::AuthKey> keys;              // accepted on every scan channel
+  std::map<std::string, std::string> senders;   // scanner id -> the one accepted sender
+  double max_age_s = 0.0;        // scan utime older than now - this: rejected (out_of_window)
+  double max_future_s = 0.0;     // newer than now + this: rejected
+  double max_clock_skew_s = 0.0; // a scanner host's clock ahead by more: TRACKS FAULT ("clock skew")
+  double hold_s = 0.0;           // TRACKS stay FAULT this long after a channel's last rejection
+};
+
 struct TrackerConfig {
   core::CellConfig cell;
   std::filesystem::path background_file;   // empty when none configured
@@ -48,6 +68,11 @@ struct TrackerConfig {
   double health_rate_hz = 2.0;
   double record_timeout_s = 30.0;
   core::PipelineParams pipeline;
+  ScanAuth scan_auth;
+  common::SigningConfig signing;   // TRACKS and OCCLUSION are signed with this
+
+  // The verification settings of scanner `scanner_id`'s channel.
+  common::InputAuth scan_input_auth(const std::string& scanner_id) const;
 
   std::string scan_channel(const std::string& scanner_id) const {
     return channels.scan_prefix + scanner_id;

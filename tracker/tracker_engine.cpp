@@ -43,6 +43,7 @@ TrackerEngine::TrackerEngine(const TrackerConfig& cfg, const core::Background& b
   counters_["frames"] = 0;
   counters_["frames_degraded"] = 0;
   counters_["fault_lists"] = 0;
+  counters_["frames_input_fault"] = 0;
 }
 
 void TrackerEngine::on_decode_error(const std::string& channel) {
@@ -95,26 +96,39 @@ void TrackerEngine::on_scan(const ssm::laser_scan_t& msg, const std::string& cha
   ready_.clear();
 }
 
-void TrackerEngine::poll(core::TimeUs now_us, EngineOutput& out) {
+void TrackerEngine::poll(core::TimeUs now_us, core::TimeUs now_utime, EngineOutput& out) {
   if (first_poll_us_ == 0) first_poll_us_ = now_us;
   assembler_.poll(now_us, ready_);
   for (const auto& f : ready_) process(f, now_us, out);
   ready_.clear();
   const core::TimeUs since = std::max(last_usable_us_, first_poll_us_);
-  if (core::us_to_s(now_us - since) <= cfg_.assembler.silent_timeout_s) return;
+  const bool silent = core::us_to_s(now_us - since) > cfg_.assembler.silent_timeout_s;
+  // An input fault with frames flowing is in their status; without frames it
+  // still has to reach the consumers at the fault period.
+  const bool input_fault_due =
+      input_fault_ && (last_list_us_ == 0 || core::us_to_s(now_us - last_list_us_) >= cfg_.fault_period_s);
+  if (!silent && !input_fault_due) return;
   if (last_fault_us_ != 0 && core::us_to_s(now_us - last_fault_us_) < cfg_.fault_period_s) return;
   last_fault_us_ = now_us;
-  ssm::track_list_t m{};
-  m.utime = now_us;
-  m.tracker_name = name();
-  m.seq = seq_++;
-  m.status = ssm::track_list_t::STATUS_FAULT;
-  std::string text = "no usable scan for " + seconds(core::us_to_s(now_us - since));
-  for (std::size_t k = 0; k < cfg_.cell.scanners.size(); ++k)
-    text += "; " + missing_text(static_cast<int>(k), now_us);
-  m.status_text = text;
+  std::string text;
+  if (input_fault_) text = *input_fault_;
+  if (silent) {
+    text += (text.empty() ? "" : "; ") + std::string("no usable scan for ") + seconds(core::us_to_s(now_us - since));
+    for (std::size_t k = 0; k < cfg_.cell.scanners.size(); ++k)
+      text += "; " + missing_text(static_cast<int>(k), now_us);
+  }
+  TrackListHeader h{now_utime, name(), seq_++, ssm::track_list_t::STATUS_FAULT, std::move(text)};
   count("fault_lists");
-  out.tracks.push_back(std::move(m));
+  last_list_us_ = now_us;
+  out.tracks.push_back(to_track_list(h, nullptr, {}));
+}
+
+void TrackerEngine::publish_tracks(ssm::track_list_t&& m, EngineOutput& out) {
+  if (tracks_sink_) {
+    tracks_sink_(m);   // published now; the frame's occlusion follows it
+  } else {
+    out.tracks.push_back(std::move(m));
+  }
 }
 
 std::string TrackerEngine::missing_text(int i, core::TimeUs now_us) const {
@@ -142,45 +156,36 @@ void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, Engin
   const FrameTimer timer(measure_processing_time_);
   pipeline_.process_tracks(frame);
 
-  ssm::track_list_t m{};
-  m.utime = frame.stamp_us;
-  m.tracker_name = name();
-  m.seq = seq_++;
   std::string missing;
-  for (std::size_t k = 0; k < frame.scans.size(); ++k) {
-    if (frame.scans[k]) {
-      m.scan_ids.push_back(frame.scans[k]->scanner_id);
-      m.scan_utimes.push_back(frame.scans[k]->stamp_us);
-    } else {
-      missing += (missing.empty() ? "" : "; ") + missing_text(static_cast<int>(k), now_us);
-    }
-  }
-  m.nscans = static_cast<int32_t>(m.scan_ids.size());
-  for (const auto& t : pipeline_.tracks()) m.tracks.push_back(to_track_msg(t, frame.stamp_us));
-  m.ntracks = static_cast<int32_t>(m.tracks.size());
+  for (std::size_t k = 0; k < frame.scans.size(); ++k)
+    if (!frame.scans[k]) missing += (missing.empty() ? "" : "; ") + missing_text(static_cast<int>(k), now_us);
   degraded_ = !missing.empty();
   degraded_text_ = missing;
-  m.status = degraded_ ? ssm::track_list_t::STATUS_DEGRADED : ssm::track_list_t::STATUS_OK;
-  m.status_text = degraded_ ? "degraded: " + missing : "ok";
+  TrackListHeader h{frame.stamp_us, name(), seq_++, ssm::track_list_t::STATUS_OK, "ok"};
+  if (degraded_) {
+    h.status = ssm::track_list_t::STATUS_DEGRADED;
+    h.status_text = "degraded: " + missing;
+  }
+  if (input_fault_) {
+    // The tracks go on (they are right once the input is trusted again), but
+    // no consumer may decide on them: a person may be hidden behind the forgery.
+    h.status = ssm::track_list_t::STATUS_FAULT;
+    h.status_text = *input_fault_ + (degraded_ ? "; " + h.status_text : "");
+    count("frames_input_fault");
+  }
+  static const std::vector<core::Track> kNoTracks;
+  ssm::track_list_t m = to_track_list(h, &frame, input_fault_ ? kNoTracks : pipeline_.tracks());
   m.processing_time_us = timer.elapsed_us();
   last_processing_us_ = static_cast<double>(m.processing_time_us);
   count("frames");
   if (degraded_) count("frames_degraded");
-  if (tracks_sink_) {
-    tracks_sink_(m);   // published now; the occlusion below follows it
-  } else {
-    out.tracks.push_back(std::move(m));
-  }
+  last_list_us_ = now_us;
+  publish_tracks(std::move(m), out);
   const FrameTimer occlusion_timer(measure_processing_time_);
   const core::FrameOutput& fo = pipeline_.process_occlusion(frame);
   if (fo.occlusion_updated) {
     last_occlusion_us_ = static_cast<double>(occlusion_timer.elapsed_us());
-    ssm::occlusion_map_t o{};
-    o.utime = frame.stamp_us;
-    o.tracker_name = name();
-    add_polygons(o, pipeline_.static_occlusion(), ssm::polygon_t::KIND_STATIC);
-    add_polygons(o, fo.dynamic_occlusion, ssm::polygon_t::KIND_DYNAMIC);
-    out.occlusion.push_back(std::move(o));
+    out.occlusion.push_back(to_occlusion_map(frame.stamp_us, name(), pipeline_.static_occlusion(), fo.dynamic_occlusion));
   }
   if (!tracks_sink_ && measure_processing_time_) {
     // Offline the TRACKS are not out yet: their time covers the whole frame.
@@ -190,6 +195,10 @@ void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, Engin
 }
 
 int8_t TrackerEngine::level(core::TimeUs now_us, std::string& text) const {
+  if (input_fault_) {
+    text = "FAULT: " + *input_fault_;
+    return ssm::health_t::LEVEL_ERROR;
+  }
   const core::TimeUs since = std::max(last_usable_us_, first_poll_us_);
   if (first_poll_us_ != 0 && core::us_to_s(now_us - since) > cfg_.assembler.silent_timeout_s) {
     text = "FAULT: no usable scan for " + seconds(core::us_to_s(now_us - since));

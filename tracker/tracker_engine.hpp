@@ -4,15 +4,22 @@
 // TRACKS / OCCLUSION messages with their status. No LCM transport and no
 // clock of its own: arrival and current times are arguments, so the live
 // process and offline re-tracking (log receive times) run the same code.
+// Arrival and `now` times are one timeline for every interval (the live
+// tracker passes the monotonic clock); the stamps of the messages are the
+// scans' utimes, and a FAULT list without a frame is stamped with now_utime.
 //
 // Status of a TRACKS message: OK when every scanner of the cell contributed;
 // DEGRADED when some did not (the text names each and why: silent for how
 // long, last scan rejected and why, or just missing from this frame); FAULT,
 // without tracks, while no scanner delivers usable scans (published every
-// fault_period_s so that consumers see it rather than mere silence).
+// fault_period_s so that consumers see it rather than mere silence), and
+// while an input fault is set (a rogue scan channel, a scanner clock too far
+// ahead: set_input_fault): then every list is FAULT with that text, and FAULT
+// lists keep coming every fault_period_s even when no frame does.
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,8 +53,15 @@ class TrackerEngine {
                EngineOutput& out);
   // A message on a scan channel that did not decode.
   void on_decode_error(const std::string& channel);
-  // Time passes: releases frames whose wait expired, reports FAULT when silent.
-  void poll(core::TimeUs now_us, EngineOutput& out);
+  // Time passes: releases frames whose wait expired, reports FAULT when silent
+  // or while an input fault is set. `now_us` is on the arrivals' timeline,
+  // `now_utime` stamps a FAULT list.
+  void poll(core::TimeUs now_us, core::TimeUs now_utime, EngineOutput& out);
+  // One timeline for both (offline re-tracking, where both are the log's receive times).
+  void poll(core::TimeUs now_us, EngineOutput& out) { poll(now_us, now_us, out); }
+  // While set, TRACKS are FAULT with this text (the input that cannot be trusted and why).
+  void set_input_fault(std::optional<std::string> text) { input_fault_ = std::move(text); }
+  const std::optional<std::string>& input_fault() const { return input_fault_; }
 
   std::string name() const { return pipeline_.name(); }
   const std::vector<std::string>& scanner_ids() const { return assembler_.ids(); }
@@ -69,10 +83,12 @@ class TrackerEngine {
   // decides on TRACKS; OCCLUSION follows a fraction of a millisecond later).
   // processing_time_us then covers the tracks only. Unset (offline): both go
   // to EngineOutput in that order.
-  void set_tracks_sink(std::function<void(const ssm::track_list_t&)> sink) { tracks_sink_ = std::move(sink); }
+  // The sink may fill the message's trailer (signing).
+  void set_tracks_sink(std::function<void(ssm::track_list_t&)> sink) { tracks_sink_ = std::move(sink); }
 
  private:
   void process(const core::Frame& frame, core::TimeUs now_us, EngineOutput& out);
+  void publish_tracks(ssm::track_list_t&& m, EngineOutput& out);
   std::string missing_text(int i, core::TimeUs now_us) const;
   void count(const std::string& name, double n = 1.0) { counters_[name] += n; }
 
@@ -86,9 +102,11 @@ class TrackerEngine {
   core::TimeUs last_usable_us_ = 0;             // arrival of the last accepted scan
   core::TimeUs first_poll_us_ = 0;
   core::TimeUs last_fault_us_ = 0;
+  core::TimeUs last_list_us_ = 0;               // when the last TRACKS list was published (0: none)
+  std::optional<std::string> input_fault_;
   core::TimeUs last_frame_stamp_us_ = 0;
   int seq_ = 0;
-  std::function<void(const ssm::track_list_t&)> tracks_sink_;
+  std::function<void(ssm::track_list_t&)> tracks_sink_;
   double last_processing_us_ = 0.0;
   double last_occlusion_us_ = 0.0;
   bool degraded_ = false;

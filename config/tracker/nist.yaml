@@ -21,3 +21,15 @@ pipeline:
            gate_mahalanobis2: 13.8, gate_distance_m: 1.0, confirm_hits: 3, confirm_window: 5,
            coast_timeout_s: 1.0, tentative_timeout_s: 0.2, radius_smoothing: 0.3}
   occlusion: {same_range_m: 0.05, max_merge_span_rad: 0.0873, min_area_m2: 0.0001}
+# Authentication (tracker/README.md, docs/authentication.md): every scan must be
+# signed with one of key_files by the scanner's one sender (scanner_driver
+# --sender, default scanner_<id>); TRACKS and OCCLUSION are signed as `tracker`.
+scans:
+  key_files: [../keys/demo_cell.key]
+  senders: {left: scanner_left, right: scanner_right}
+auth:
+  max_age_s: 2.0          # a scan utime older than this (tracker clock) is rejected: out_of_window
+  max_future_s: 0.2       # ... or newer than now + this
+  max_clock_skew_s: 0.05  # a scanner host's clock ahead by more: TRACKS FAULT "clock skew"
+  hold_s: 1.0             # TRACKS stay FAULT this long after a channel's last rejected scan
+signing: {sender: tracker, key_file: ../keys/demo_cell.key}

@@ -286,3 +286,47 @@ TEST(TrackerEngine, AStandingPersonIsNeverAbsorbed) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(TrackerEngine, InputFaultMakesEveryListFaultWithItsTextAndKeepsThemComing) {
+  Fixture f;
+  const auto people = test::one_person({0.5, 1.2});
+  for (int k = 0; k < 5; ++k) f.frame(k, people);
+  ASSERT_EQ(f.out.tracks.back().status, ssm::track_list_t::STATUS_OK);
+  ASSERT_EQ(f.out.tracks.back().ntracks, 1);
+  f.out.clear();
+  f.engine.set_input_fault("rogue input on SCAN_left: 1 rejected");
+  f.frame(5, people);
+  ASSERT_EQ(f.out.tracks.size(), 1u);
+  const auto& m = f.out.tracks[0];
+  EXPECT_EQ(m.status, ssm::track_list_t::STATUS_FAULT);
+  EXPECT_EQ(m.status_text, "rogue input on SCAN_left: 1 rejected");
+  EXPECT_EQ(m.ntracks, 0) << "no consumer may decide on tracks of an untrusted input";
+  EXPECT_EQ(m.utime, kT0 + 5 * kPeriod + 500);   // still the frame's stamp (the right scan's)
+  EXPECT_EQ(m.nscans, 2);
+  std::string text;
+  EXPECT_EQ(f.engine.level(kT0 + 5 * kPeriod + 2000, text), ssm::health_t::LEVEL_ERROR);
+  EXPECT_EQ(text, "FAULT: rogue input on SCAN_left: 1 rejected");
+  // No frames (the scans stopped): FAULT lists every fault_period_s (40 ms)
+  // after the last list, stamped with now_utime, before the silent timeout.
+  f.out.clear();
+  const TimeUs last_list = kT0 + 5 * kPeriod + 2000;   // the frame was released by the right scan
+  f.engine.poll(last_list + 39'000, 555, f.out);
+  EXPECT_TRUE(f.out.tracks.empty());
+  f.engine.poll(last_list + 40'000, 777, f.out);
+  ASSERT_EQ(f.out.tracks.size(), 1u);
+  EXPECT_EQ(f.out.tracks[0].status, ssm::track_list_t::STATUS_FAULT);
+  EXPECT_EQ(f.out.tracks[0].utime, 777);
+  EXPECT_EQ(f.out.tracks[0].status_text, "rogue input on SCAN_left: 1 rejected");
+  EXPECT_EQ(f.counter("frames_input_fault"), 1.0);
+  // Cleared: OK lists with tracks again.
+  f.engine.set_input_fault(std::nullopt);
+  f.out.clear();
+  f.frame(6, people);
+  ASSERT_EQ(f.out.tracks.size(), 1u);
+  EXPECT_EQ(f.out.tracks[0].status, ssm::track_list_t::STATUS_OK);
+  EXPECT_EQ(f.out.tracks[0].ntracks, 1);
+}
+
+}  // namespace

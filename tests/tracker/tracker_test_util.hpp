@@ -3,11 +3,16 @@
 // background by ray casting, and synthetic laser_scan_t messages.
 #include <unistd.h>
 
+#include <lcm/lcm-cpp.hpp>
+
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include "lcm_convert.hpp"
 #include "ssm/core/background.hpp"
+#include "ssm/common/auth_config.hpp"
+#include "ssm/common/signed_channel.hpp"
 #include "ssm/core/scan_synth.hpp"
 #include "tracker_config.hpp"
 
@@ -27,6 +32,21 @@ inline std::string source(const std::string& rel) { return std::string(SSM_SOURC
 inline tracker::TrackerConfig nist_config() {
   return tracker::load_tracker_config(source("config/tracker/nist.yaml"));
 }
+
+// The cell's demo key (config/keys/demo_cell.key), which nist.yaml names.
+inline core::AuthKey demo_key() { return common::load_key_or_throw(source("config/keys/demo_cell.key")); }
+
+// The scanner drivers of the cell: one signer per scanner, as scanner_<id> with the demo key.
+struct ScanSigners {
+  explicit ScanSigners(const core::CellConfig& cell, core::TimeUs first_seq = 1000) {
+    for (const auto& s : cell.scanners) signers.emplace(s.id, common::MessageSigner("scanner_" + s.id, demo_key(), first_seq));
+  }
+  // Signs `m` as scanner `id` (sent_utime = sent_utime) and publishes it on SCAN_<id>.
+  void publish(lcm::LCM& lcm, const std::string& id, ssm::laser_scan_t m, core::TimeUs sent_utime) {
+    signers.at(id).publish(lcm, "SCAN_" + id, m, sent_utime);
+  }
+  std::map<std::string, common::MessageSigner> signers;
+};
 
 inline core::Background empty_background(const core::CellConfig& cell) {
   core::BackgroundRecorder rec(cell);
