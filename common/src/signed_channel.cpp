@@ -14,12 +14,8 @@ SignedInput::SignedInput(std::string channel, InputAuth auth, HealthReporter* he
       verifier_(core::ChannelPolicy{channel_, auth_.sender, auth_.max_age_us, auth_.max_future_us}),
       skew_(auth_.skew_window_us) {}
 
-bool SignedInput::finish(const core::ChannelVerdict& v, const std::string& claimed_sender, core::TimeUs sent_utime,
-                         core::TimeUs now_utime, core::TimeUs now_mono) {
-  if (v.accepted) {
-    skew_.add(now_utime, sent_utime, now_mono);
-    return true;
-  }
+bool SignedInput::finish(const core::ChannelVerdict& v, const std::string& claimed_sender, core::TimeUs now_mono) {
+  if (v.accepted) return true;
   if (health_) health_->count(prefix_ + "rejected_" + core::to_string(v.rejection));
   if (!last_log_mono_ || now_mono - *last_log_mono_ >= 1'000'000) {
     last_log_mono_ = now_mono;

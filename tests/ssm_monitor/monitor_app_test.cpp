@@ -485,6 +485,24 @@ TEST_F(MonitorAppTest, ASenderClockAheadBeyondTheBoundStopsNamingTheClockSkew) {
   EXPECT_NEAR(app.decision().ages.tracks_s, 0.5, 1e-6);
 }
 
+// Fresh data from a clock 0.3 s ahead lies outside the +0.2 s window at first;
+// its signed sent_utime still teaches the skew estimate, so from the next
+// message on the data is accepted on its corrected time and the skew is named
+// (not a vague "rogue" input).
+TEST_F(MonitorAppTest, AFastClocksFreshDataIsNamedAsClockSkewNotRogue) {
+  MonitorApp app(lcm, clock, test_settings());
+  for (int i = 0; i < 5; ++i) {
+    clock.advance_us(40'000);
+    ssm::track_list_t m = nobody_here(now() + 300'000 - 20'000);
+    tracker.publish(lcm, "TRACKS", m, now() + 300'000);
+    publish_robot(now());
+    drain(app);
+  }
+  EXPECT_EQ(app.health().counter("tracks_rejected_out_of_window"), 0.0);
+  EXPECT_NE(last_command().reason.find("clock skew: sender 'tracker'"), std::string::npos) << last_command().reason;
+  EXPECT_NEAR(app.decision().ages.tracks_s, 0.02, 1e-6);
+}
+
 // A tracker clock 0.3 s behind: the age is corrected (no false staleness), and
 // tracks really 0.6 s old are stale although their raw age is 0.9 s... and
 // really 0.1 s old ones are fresh although their raw age is 0.4 s.

@@ -11,7 +11,10 @@
 // approach, STOP comes while D is still above --contact-m, RESUME comes again
 // after the retreat, and no gap between the utimes (publish times) of
 // consecutive commands exceeds --max-gap-ms, and at least --min-rate-hz
-// commands per second arrived on average.
+// commands per second arrived on average. With --expect-stop TEXT instead:
+// every command after the first second is STOP with TEXT in its reason.
+// Its inputs are signed as the cell's tracker and bridge would sign them, with
+// this process's clock (run it under libfaketime to model a skewed host).
 #include <lcm/lcm-cpp.hpp>
 
 #include <CLI/CLI.hpp>
@@ -57,6 +60,8 @@ struct Checker {
   bool first_is_stop = false, resume_before_approach = false, stop_in_time = false, resume_after = false;
   double stop_distance_m = -1;
   double contact_m = 1.15;
+  std::string expect_stop;        // --expect-stop: every command after 1 s must be STOP naming this
+  int expected_stops = 0, unexpected = 0;
 
   void on_command(const lcm::ReceiveBuffer*, const std::string&, const ssm::ssm_command_t* m) {
     const std::int64_t arrival = now_utime();
@@ -84,6 +89,13 @@ struct Checker {
     last_utime = m->utime;
     last_arrival_us = arrival;
     if (count == 0) first_is_stop = m->op == ssm::ssm_command_t::OP_STOP;
+    if (!expect_stop.empty() && t > 1.0) {
+      if (m->op == ssm::ssm_command_t::OP_STOP && m->reason.find(expect_stop) != std::string::npos) {
+        ++expected_stops;
+      } else if (unexpected++ == 0) {
+        std::printf("t %6.3f s  unexpected command: op %d, %s\n", t, m->op, m->reason.c_str());
+      }
+    }
     ++count;
     if (m->op != last_op) {
       const double d = person_x(t);
@@ -111,6 +123,10 @@ int main(int argc, char** argv) {
   app.add_option("--max-gap-ms", max_gap_ms, "largest allowed gap between the utimes of consecutive commands (default 100)");
   app.add_option("--min-rate-hz", min_rate_hz, "fewest commands per second on average (default 18)");
   app.add_option("--contact-m", contact_m, "the STOP must come while D is above this (default 1.15)");
+  std::string expect_stop;
+  app.add_option("--expect-stop", expect_stop,
+                 "instead of the scenario checks: every command after the first second is STOP with this text "
+                 "in its reason (e.g. 'clock skew')");
   CLI11_PARSE(app, argc, argv);
   Checker ck;
   std::string err;
@@ -121,6 +137,7 @@ int main(int argc, char** argv) {
   }
   ck.key = *key;
   ck.contact_m = contact_m;
+  ck.expect_stop = expect_stop;
   lcm::LCM lcm;
   if (!lcm.good()) return 2;
   lcm.subscribe("SSM_COMMAND", &Checker::on_command, &ck);
@@ -168,6 +185,11 @@ int main(int argc, char** argv) {
     }
   };
   need(ck.count > 0, "no commands received");
+  if (!expect_stop.empty()) {
+    std::printf("%d commands STOP naming '%s', %d others\n", ck.expected_stops, expect_stop.c_str(), ck.unexpected);
+    need(ck.expected_stops > 10 * seconds && ck.unexpected == 0, "not every command was the expected STOP");
+    return ok ? 0 : 1;
+  }
   need(ck.bad_tags == 0, "commands that do not verify");
   need(ck.bad_seq == 0, "seq not increasing");
   need(ck.first_is_stop, "first command is not STOP");

@@ -99,8 +99,12 @@ class SignedInput {
   template <typename Msg>
   bool accept(const void* data, std::size_t size, const Msg& msg, core::TimeUs now_utime, core::TimeUs now_mono) {
     const core::TagCheck tag = check_bytes(data, size, auth_.keys);
+    // Every message the real sender signed tells its clock, even one that is
+    // then refused (a fast clock's first message lies outside the window until
+    // the estimate has it). A replayed one's old sent_utime cannot lower the minimum.
+    if (tag == core::TagCheck::kValid && msg.sender == auth_.sender) skew_.add(now_utime, msg.sent_utime, now_mono);
     const core::Envelope e{msg.sender, msg.sender_seq, to_local(msg.utime, now_mono), tag};
-    return finish(verifier_.check(e, now_utime, now_mono), msg.sender, msg.sent_utime, now_utime, now_mono);
+    return finish(verifier_.check(e, now_utime, now_mono), msg.sender, now_mono);
   }
   template <typename Msg>
   bool accept(const lcm::ReceiveBuffer* rbuf, const Msg& msg, const Clock& clock) {
@@ -129,8 +133,7 @@ class SignedInput {
   const InputAuth& auth() const { return auth_; }
 
  private:
-  bool finish(const core::ChannelVerdict& v, const std::string& claimed_sender, core::TimeUs sent_utime,
-              core::TimeUs now_utime, core::TimeUs now_mono);
+  bool finish(const core::ChannelVerdict& v, const std::string& claimed_sender, core::TimeUs now_mono);
 
   std::string channel_;
   InputAuth auth_;
