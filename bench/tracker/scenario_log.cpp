@@ -109,6 +109,8 @@ int main(int argc, char** argv) {
         m.scan_time_s = 1.0 / s.rate_hz;
         m.nranges = n;
         m.ranges_m.assign(r.begin(), r.end());
+        // Unsigned, under the drivers' default sender name: `ssm_replay --resign KEY` makes them acceptable live.
+        m.sender = "scanner_" + s.id;
         write("SCAN_" + s.id, t + 2000, m);
       }
     }
