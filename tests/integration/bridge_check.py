@@ -10,6 +10,9 @@ may be given at once, separated by "," tokens.
   bridge_check.py LOG.jsonl rest_between T_US LO_S HI_S DECEL_M_S2  (at rest LO..HI s after T_US)
   bridge_check.py LOG.jsonl stays_stopped FROM_US TO_US
   bridge_check.py LOG.jsonl moving     FROM_US TO_US
+  bridge_check.py LOG.jsonl paused_after T_US MAX_S OFFSET_US FROM_US
+      (ROBOT_CIRCLES motion_state of the messages logged from FROM_US on, stamps minus OFFSET_US: running
+       until T_US, PAUSED at most MAX_S after T_US; their stamps minus OFFSET_US within 50 ms of the log's clock)
   bridge_check.py LOG.jsonl health     NAME MIN [PROCESS]  (last HEALTH metric NAME of PROCESS >= MIN)
   bridge_check.py LOG.jsonl health_max NAME MAX [PROCESS]  (... <= MAX); PROCESS default robot_bridge
 """
@@ -32,6 +35,7 @@ def load(path):
             if ev["channel"] == "GROUND_TRUTH":
                 truth.append((m["utime"], m["tcp_x_m"], m["tcp_y_m"], m["tcp_speed_m_s"]))
             elif ev["channel"] == "ROBOT_CIRCLES":
+                m["_log_utime"] = ev["utime"]  # when the logger received it (its own, real clock)
                 circles.append(m)
             elif ev["channel"] == "HEALTH":
                 health.append(m)
@@ -150,6 +154,28 @@ def run_check(data, check, args):
             fail("the robot moved")
         if check == "moving" and max(speeds) < 0.4:
             fail("the robot did not move again")
+    elif check == "paused_after":
+        # The controller's own report, through the bridge: its stamps are on
+        # the bridge's wall clock, OFFSET_US off the real one (libfaketime).
+        t_us, max_s, offset, lo = int(args[0]), float(args[1]), int(args[2]), int(args[3])
+        paused = 2  # robot_state_t.MOTION_PAUSED
+        later = [m for m in circles if m["_log_utime"] >= lo]
+        worst = max((abs(m["utime"] - offset - m["_log_utime"]) for m in later), default=0)
+        if worst > 50000:
+            fail(f"ROBOT_CIRCLES stamps minus {offset} us are up to {worst / 1e6:.3f} s off the log's clock")
+        seen = [(m["utime"] - offset, m["motion_state"]) for m in later]
+        early = [t for t, s in seen if t < t_us and s == paused]
+        if len([t for t, _ in seen if t < t_us]) < 10:
+            fail(f"too few ROBOT_CIRCLES between {lo} and {t_us}")
+        if early:
+            fail(f"the controller reported PAUSED {(t_us - early[0]) / 1e6:.3f} s before {t_us}")
+        first = next((t for t, s in seen if t >= t_us and s == paused), None)
+        if first is None:
+            fail(f"the controller never reported PAUSED after {t_us}")
+        got = (first - t_us) / 1e6
+        print(f"paused_after: PAUSED {got:.4f} s after {t_us} (want <= {max_s:.4f}), running before")
+        if got > max_s:
+            fail(f"PAUSED {got:.4f} s after, later than {max_s:.4f} s")
     elif check in ("health", "health_max"):
         name, bound = args[0], float(args[1])
         process = args[2] if len(args) > 2 else "robot_bridge"

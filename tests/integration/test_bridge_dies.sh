@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The controller side stops the robot when the bridge falls silent (SPEC
-# sections 6 and 13), against the simulated controller over real TCP inside
+# The controller side stops the robot when the bridge falls silent (PROTOCOL.md),
+# against the simulated controller over real TCP inside
 # the test's network namespace; robot_bridge_sendcmd plays the monitor.
 #  (e) robot_bridge frozen (SIGSTOP) while the robot moves -> the controller's
 #      watchdog (0.2 s after the last bridge line, which came at most one

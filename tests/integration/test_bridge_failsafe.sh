@@ -6,8 +6,9 @@
 #      timeout; the TCP comes to rest after timeout + reaction + v/a
 #      (distance and time within 10%), stopped by the bridge, not by the
 #      controller's own 0.2 s watchdog (the bridge keeps heart-beating);
-#  (c) an unsigned RESUME claiming to be the monitor is ignored and reported
-#      in HEALTH; the robot stays stopped. A signed one then moves it again.
+#  (c) an unsigned RESUME claiming to be the monitor is ignored, counted in
+#      HEALTH (rejected_unsigned) and logged as "rogue"; the robot stays
+#      stopped. A signed one (MessageSigner, the cell key) then moves it again.
 set -euo pipefail
 source "$(dirname "$0")/bridge_common.sh"
 reaction=$(scenario_number "$SCENARIO" reaction_s)
@@ -27,6 +28,7 @@ echo "== unsigned RESUME as ssm_monitor, 10 Hz for 1 s"
 unsigned_end_us=$(last_utime "$work/unsigned.out")
 sleep 0.5
 check_end_us=$(( unsigned_end_us + 400000 ))
+grep -q "rogue" "$work/bridge.err" || fail "the unsigned RESUMEs were not logged as rogue"
 
 echo "== signed RESUME: it moves again"
 monitor_stream 1

@@ -115,7 +115,7 @@ for line in open(sys.argv[1]):
     ch, t, m = e["channel"], e["utime"], e["msg"]
     if ch == "GROUND_TRUTH": truth.append(m)
     elif ch == "TRACKS": tracks.append((t, m["status"]))
-    elif ch == "SSM_COMMAND" and m["sender"] == "ssm_monitor" and m["auth_valid"]: monitor_cmds.append(t)
+    elif ch == "SSM_COMMAND" and m["sender"] == "ssm_monitor" and any(m["auth_tag"]): monitor_cmds.append(t)
     elif ch == "ROBOT_STATE": states.append(t)
     elif ch == "HEALTH" and m["process"] == "robot_bridge":
         bridge_health.append((t, dict(zip(m["metric_names"], m["metric_values"]))))

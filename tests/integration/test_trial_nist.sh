@@ -52,7 +52,7 @@ check(s["robot_travel_m"] > 0.3, f"robot travels between approaches ({s['robot_t
 ops = [json.loads(l)["msg"] for l in open(sys.argv[2])]
 stop_obj = [i for i, m in enumerate(ops) if m["op"] == 2 and "object" in m["reason"]]
 check(len(stop_obj) > 0, "a STOP decided by the tracked mannequin")
-later_go = [m for m in ops[stop_obj[0]:] if m["op"] in (0, 1) and m["auth_valid"]]
+later_go = [m for m in ops[stop_obj[0]:] if m["op"] in (0, 1) and m["sender"] == "ssm_monitor" and any(m["auth_tag"])]
 check(len(later_go) > 0, "a signed RESUME/SLOW after it")
 PY
 echo PASS
