@@ -111,7 +111,7 @@ inline void write_synthetic_trial(const std::string& path, int last_i = 2300) {
     if (i % 5 == 0) {
       ssm::ssm_command_t c{};
       c.utime = t;
-      c.seq = i / 5;
+      c.sender_seq = i / 5;
       c.sender = "ssm_monitor";
       c.op = (i >= 500 && i < 850) ? ssm::ssm_command_t::OP_STOP : ssm::ssm_command_t::OP_RESUME;
       c.object_id = -1;

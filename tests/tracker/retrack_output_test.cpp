@@ -239,7 +239,10 @@ TEST(ScanDecode, AgreesWithLcmGenAndRejectsWhatItRejects) {
   neg.intensities.clear();
   std::vector<uint8_t> nb(static_cast<std::size_t>(neg.getEncodedSize()));
   neg.encode(nb.data(), 0, static_cast<int>(nb.size()));
-  for (int i = 0; i < 4; ++i) nb[nb.size() - 4 + i] = 0xff;   // nintensities = -1
+  // nintensities (= -1) sits just before the trailer: sender (int32 length + bytes + NUL),
+  // sender_seq, sent_utime, auth_tag[32].
+  const std::size_t trailer = 4 + neg.sender.size() + 1 + 8 + 8 + 32;
+  for (std::size_t i = 0; i < 4; ++i) nb[nb.size() - trailer - 4 + i] = 0xff;
   EXPECT_EQ(tools::decode_scan(nb.data(), nb.size(), fast), -1);
 }
 

@@ -36,6 +36,14 @@ struct Cursor {
     std::memcpy(&d, &v, 8);
     return d;
   }
+  // LCM string: int32 length including the terminating NUL, then the bytes.
+  bool string(std::string& out) {
+    const auto len = static_cast<int32_t>(u32());
+    if (!ok || len < 1 || !need(static_cast<std::size_t>(len))) return ok = false;
+    out.assign(reinterpret_cast<const char*>(p), static_cast<std::size_t>(len - 1));
+    p += len;
+    return true;
+  }
   bool floats(int32_t n, std::vector<float>& v) {
     if (n < 0 || !need(4 * static_cast<std::size_t>(n))) return ok = false;
     v.resize(static_cast<std::size_t>(n));
@@ -57,10 +65,7 @@ int decode_scan(const uint8_t* data, std::size_t size, ssm::laser_scan_t& m) {
   if (static_cast<int64_t>(c.u64()) != ssm::laser_scan_t::getHash() || !c.ok) return -1;
   m.utime = static_cast<int64_t>(c.u64());
   m.device_utime = static_cast<int64_t>(c.u64());
-  const auto id_len = static_cast<int32_t>(c.u32());   // includes the terminating NUL
-  if (!c.ok || id_len < 1 || !c.need(static_cast<std::size_t>(id_len))) return -1;
-  m.scanner_id.assign(reinterpret_cast<const char*>(c.p), static_cast<std::size_t>(id_len - 1));
-  c.p += id_len;
+  if (!c.string(m.scanner_id)) return -1;
   m.seq = static_cast<int32_t>(c.u32());
   m.angle_min_rad = c.f64();
   m.angle_increment_rad = c.f64();
@@ -71,6 +76,13 @@ int decode_scan(const uint8_t* data, std::size_t size, ssm::laser_scan_t& m) {
   if (!c.ok || !c.floats(m.nranges, m.ranges_m)) return -1;
   m.nintensities = static_cast<int32_t>(c.u32());
   if (!c.ok || !c.floats(m.nintensities, m.intensities)) return -1;
+  // The authentication trailer (docs/authentication.md): offline re-tracking reads it, never checks it.
+  if (!c.string(m.sender)) return -1;
+  m.sender_seq = static_cast<int64_t>(c.u64());
+  m.sent_utime = static_cast<int64_t>(c.u64());
+  if (!c.need(sizeof m.auth_tag)) return -1;
+  std::memcpy(m.auth_tag, c.p, sizeof m.auth_tag);
+  c.p += sizeof m.auth_tag;
   return static_cast<int>(c.p - data);
 }
 
