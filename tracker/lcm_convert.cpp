@@ -77,7 +77,7 @@ ssm::track_list_t to_track_list(const TrackListHeader& h, const core::Frame* fra
     for (const auto& scan : frame->scans)
       if (scan) {
         m.scan_ids.push_back(scan->scanner_id);
-        m.scan_utimes.push_back(scan->stamp_us);
+        m.scan_utimes.push_back(scan->sender_stamp_us.value_or(scan->stamp_us));
       }
   m.nscans = static_cast<int32_t>(m.scan_ids.size());
   for (const auto& t : tracks) m.tracks.push_back(to_track_msg(t, h.utime));

@@ -73,8 +73,7 @@ void TrackerApp::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& c
   update_input_fault(now_mono);
   if (!accepted) return;   // never enters the pipeline
   // Onto this host's clock: TRACKS utimes (and the frame assembly) compare with our own now.
-  msg.utime = input.to_local(msg.utime, now_mono);
-  engine_.on_scan(msg, channel, now_mono, out_);
+  engine_.on_scan(msg, channel, now_mono, out_, input.to_local(msg.utime, now_mono));
   flush();
 }
 

@@ -52,7 +52,7 @@ void TrackerEngine::on_decode_error(const std::string& channel) {
 }
 
 void TrackerEngine::on_scan(const ssm::laser_scan_t& msg, const std::string& channel,
-                            core::TimeUs arrival_us, EngineOutput& out) {
+                            core::TimeUs arrival_us, EngineOutput& out, std::optional<core::TimeUs> local_utime) {
   if (first_poll_us_ == 0) first_poll_us_ = arrival_us;
   int i = -1;
   for (std::size_t k = 0; k < cfg_.cell.scanners.size(); ++k)
@@ -67,6 +67,10 @@ void TrackerEngine::on_scan(const ssm::laser_scan_t& msg, const std::string& cha
   std::string reason;
   std::string kind = "bad";
   core::Scan scan = to_scan(msg);
+  if (local_utime) {
+    scan.sender_stamp_us = scan.stamp_us;
+    scan.stamp_us = *local_utime;
+  }
   if (msg.scanner_id != sc.id) {
     reason = "scanner_id '" + msg.scanner_id + "' on " + channel;
   } else if (const auto check = core::check_scan(scan, sc, cfg_.absurd_factor); !check.ok) {

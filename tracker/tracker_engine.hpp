@@ -48,9 +48,12 @@ class TrackerEngine {
   TrackerEngine(const TrackerConfig& cfg, const core::Background& background,
                 std::unique_ptr<core::Clusterer> clusterer);
 
-  // A scan decoded from `channel` arriving at arrival_us.
+  // A scan decoded from `channel` arriving at arrival_us. `local_utime`: its
+  // utime on this host's clock (corrected by the sender's clock-skew estimate,
+  // docs/time.md), which the frame and the TRACKS utime use; TRACKS
+  // scan_utimes keep the utime as the driver stamped it (to find the scan in a log).
   void on_scan(const ssm::laser_scan_t& msg, const std::string& channel, core::TimeUs arrival_us,
-               EngineOutput& out);
+               EngineOutput& out, std::optional<core::TimeUs> local_utime = std::nullopt);
   // A message on a scan channel that did not decode.
   void on_decode_error(const std::string& channel);
   // Time passes: releases frames whose wait expired, reports FAULT when silent

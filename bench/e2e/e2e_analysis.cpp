@@ -14,8 +14,13 @@ namespace {
 // The monitor reports -1 for an input it never received.
 bool has_age(double age_s) { return std::isfinite(age_s) && age_s != -1.0; }
 
-// The monitor computed age = (decision time - input utime) / 1e6 in double;
-// rounding back to us recovers the input's utime exactly.
+// The monitor's age of an input: its age at arrival (the two epoch clocks,
+// corrected by the sender's clock-skew estimate) plus the monotonic time since
+// (docs/time.md). So decision utime - age recovers the input's utime to within
+// that correction (the smallest transit seen, ~0.1 ms on one host) and the
+// clocks' drift apart over the age; the nearest frame within kMatchUs is the
+// input (frames come 40 ms apart).
+constexpr std::int64_t kMatchUs = 2'000;
 std::int64_t input_utime(std::int64_t decision_utime, double age_s) {
   return decision_utime - std::llround(age_s * 1e6);
 }
@@ -26,9 +31,18 @@ class Index {
     for (const auto& t : log.tracks) tracks_.try_emplace(t.utime, &t);
     for (const auto& s : log.scans) scans_.try_emplace({s.scanner_id, s.utime}, &s);
   }
+  // The frame whose utime is nearest to `utime`, within kMatchUs.
   const TracksEvent* tracks(std::int64_t utime) const {
-    const auto it = tracks_.find(utime);
-    return it == tracks_.end() ? nullptr : it->second;
+    const TracksEvent* best = nullptr;
+    for (auto it = tracks_.lower_bound(utime - kMatchUs); it != tracks_.end() && it->first <= utime + kMatchUs; ++it)
+      if (!best || std::llabs(it->first - utime) < std::llabs(best->utime - utime)) best = it->second;
+    return best;
+  }
+  // The matched frame's utime for a decision's input age, or nothing.
+  std::optional<std::int64_t> frame_of(std::int64_t decision_utime, double age_s) const {
+    const TracksEvent* t = tracks(input_utime(decision_utime, age_s));
+    if (!t) return std::nullopt;
+    return t->utime;
   }
   const ScanEvent* scan(const std::string& id, std::int64_t utime) const {
     const auto it = scans_.find({id, utime});
@@ -110,7 +124,9 @@ Analysis analyse(const LogEvents& log, std::int64_t warmup_us, const std::vector
   std::set<std::int64_t> decided;
   for (const auto& s : log.statuses) {
     if (!has_age(s.tracks_age_s)) continue;
-    const std::int64_t frame = input_utime(s.utime, s.tracks_age_s);
+    const auto matched = index.frame_of(s.utime, s.tracks_age_s);
+    if (!matched) continue;
+    const std::int64_t frame = *matched;
     if (!decided.insert(frame).second) continue;
     auto x = sample_for(index, frame, s.log_us, s.utime, "tracks");
     if (!x) continue;
@@ -135,11 +151,12 @@ Analysis analyse(const LogEvents& log, std::int64_t warmup_us, const std::vector
     }
     const StatusEvent& s = log.statuses[*j];
     const StatusEvent& prev = log.statuses[*j - 1];
-    auto new_input = [](const StatusEvent& now, const StatusEvent& before,
-                        double StatusEvent::*age) -> std::optional<std::int64_t> {
+    auto new_input = [&index](const StatusEvent& now, const StatusEvent& before,
+                              double StatusEvent::*age) -> std::optional<std::int64_t> {
       if (!has_age(now.*age)) return std::nullopt;
-      const std::int64_t f = input_utime(now.utime, now.*age);
-      if (has_age(before.*age) && input_utime(before.utime, before.*age) == f) return std::nullopt;
+      const auto f = index.frame_of(now.utime, now.*age);
+      if (!f) return input_utime(now.utime, now.*age);  // new, but not in the log: counted as unmatched
+      if (has_age(before.*age) && index.frame_of(before.utime, before.*age) == f) return std::nullopt;
       return f;
     };
     std::optional<std::int64_t> frame = new_input(s, prev, &StatusEvent::tracks_age_s);

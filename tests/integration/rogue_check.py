@@ -6,7 +6,8 @@ SPEC = KIND:CHANNEL:NEEDLE, KIND one of
             or a tag that is all zero (unsigned) or does not come from the cell
             (the forger's wrong key: told by the unsigned/"rogue" ones around it)
   replayed  messages on CHANNEL whose utime is older than the log's start (an old log)
-  second    TRACKS messages whose sender_seq goes backwards (a second process, same name)
+  second    TRACKS messages whose sender_seq is below the one before (a second process
+            with the same name: the two sequences interleave)
 The attack window is [first, last] such message (event times). In it the
 monitor's commands from 0.1 s on are STOP with NEEDLE in the reason, the robot
 is at rest (ground truth TCP speed < 0.01 m/s) from 0.5 s on, and the consumer's
@@ -57,8 +58,8 @@ def window(kind, channel):
             if m["utime"] < t_first - 1_000_000:
                 continue
             seq = m.get("sender_seq", 0)
-            bad = last_seq is not None and seq < last_seq
-            last_seq = seq if last_seq is None else max(last_seq, seq)
+            bad = last_seq is not None and seq < last_seq  # the two sequences interleave
+            last_seq = seq
         if bad:
             times.append(e["utime"])
     return (min(times), max(times)) if times else None
@@ -74,8 +75,10 @@ for spec in sys.argv[3:]:
     check(w is not None, f"{kind} messages on {channel} in the log")
     a, b = w
     print(f"     {kind} {channel}: {rel(a):.2f}..{rel(b):.2f} s")
+    # The live monitor's commands (a replayed log's old commands carry old utimes).
     cmds = [e for e in events if e["channel"] == "SSM_COMMAND" and e["msg"].get("sender") == "ssm_monitor"
-            and any(e["msg"]["auth_tag"]) and a + 100_000 <= e["utime"] <= b]
+            and any(e["msg"]["auth_tag"]) and abs(e["msg"]["utime"] - e["utime"]) < 1_000_000
+            and a + 100_000 <= e["utime"] <= b]
     check(len(cmds) > 10, f"{len(cmds)} monitor commands during the attack on {channel}")
     bad = [e for e in cmds if e["msg"]["op"] != STOP or needle not in e["msg"]["reason"]]
     check(not bad, f"every one STOP naming '{needle}'" +

@@ -9,14 +9,17 @@
 #   12-16 s  an empty room on SCAN_left
 #   18-22 s  ROBOT_CIRCLES with the robot 100 m away
 # Trial 2, nothing malicious but everything wrong:
-#   from 6 s   trial 1's log replayed into the live cell (ssm_replay, recorded
-#              bytes unchanged: old sequence numbers and times)
-#   16-20 s    a second, legitimately keyed tracker on TRACKS
+#   6-14 s     8 s of trial 1's log replayed into the live cell (ssm_replay,
+#              recorded bytes unchanged: old sequence numbers and times)
+#   17-21 s    a second, legitimately keyed tracker on TRACKS (same config, so
+#              the same sender name: its sequence interleaves with the first's)
 #
 # Expected (tests/integration/rogue_check.py): zero failed approach events and
 # zero contacts (ssm_report); in every attack window the monitor commands STOP
 # with a reason naming the attacked channel (the tracker's fault reason for the
-# scans) from 0.1 s after the first rogue message to the end of the window, and
+# scans; "rogue" for the replay, which attacks every channel at once; the two
+# processes for the second tracker) from 0.1 s after the first rogue message to
+# the end of the window, and
 # the robot is at rest from 0.5 s after it; HEALTH of each consumer counts the
 # rejections by reason; SSM_STATUS names the channel under attack.
 set -euo pipefail
@@ -67,12 +70,12 @@ echo "== trial 2: trial 1's log replayed into the live cell; a second keyed trac
 # nothing: it only waits for the cell to start, plus that time.
 (
   "$BIN/rogue_publisher" --attack robot --key-file "$key" --wrong-key-file "$wrong" --start-s 6 --end-s 6 >/dev/null &&
-    exec "$BIN/ssm_replay" "$work/t1/trial.lcm" --start 8 --end 30 \
+    exec "$BIN/ssm_replay" "$work/t1/trial.lcm" --start 8 --end 16 \
       --channels 'TRACKS|OCCLUSION|SCAN_left|SCAN_right|ROBOT_CIRCLES|ROBOT_STATE|SSM_COMMAND'
 ) >"$work/replay.out" 2>"$work/replay.err" &
 pids+=($!)
 (
-  "$BIN/rogue_publisher" --attack robot --key-file "$key" --wrong-key-file "$wrong" --start-s 16 --end-s 16 >/dev/null &&
+  "$BIN/rogue_publisher" --attack robot --key-file "$key" --wrong-key-file "$wrong" --start-s 17 --end-s 17 >/dev/null &&
     exec timeout -s INT 4 "$BIN/tracker" --config "$SRC/config/tracker/nist.yaml" --cell "$work/scenario.yaml" \
       --background "$work/t2/background.yaml"
 ) >"$work/tracker2.out" 2>"$work/tracker2.err" &
@@ -85,6 +88,6 @@ grep -q "TRACKS" "$work/tracker2.err" || { tail -5 "$work/tracker2.err"; fail "t
 dump "$work/t2.jsonl" "$work/t2/trial.lcm"
 python3 "$SRC/tests/integration/rogue_check.py" "$work/t2/report.json" "$work/t2.jsonl" \
   replayed:TRACKS:rogue replayed:SCAN_left:rogue replayed:ROBOT_CIRCLES:rogue \
-  second:TRACKS:TRACKS || fail "trial 2 checks"
+  "second:TRACKS:two processes named 'tracker'" || fail "trial 2 checks"
 [[ $trial_rc == 0 ]] || fail "trial 2: run_trial.sh exited $trial_rc"
 echo PASS

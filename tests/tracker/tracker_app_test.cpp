@@ -86,8 +86,9 @@ TEST(TrackerApp, SubscribesToTheCellsScannersAndPublishesTracksOcclusionHealth) 
   EXPECT_EQ(occl_in.verifier().accepted(), 8);
   // The scans were received 1 ms after they were sent: the skew estimate says
   // the scanner's clock is 1 ms behind, so its stamps move 1 ms later on ours.
+  // scan_utimes keep the stamps as the driver made them (the scans' identity in a log).
   EXPECT_EQ(tracks.got.back().utime, clock.now_utime() - 39'000);
-  EXPECT_EQ(tracks.got.back().scan_utimes[0], clock.now_utime() - 39'000);
+  EXPECT_EQ(tracks.got.back().scan_utimes[0], clock.now_utime() - 40'000);
   ASSERT_EQ(tracks.got.back().ntracks, 1);
   EXPECT_NEAR(tracks.got.back().tracks[0].y_m, 2.0, 0.05);
   EXPECT_EQ(occl.got.size(), 8u);
@@ -244,7 +245,7 @@ TEST(TrackerApp, AScannerClockAheadIsAClockSkewFaultAndItsStampsAreMovedOntoOurC
     // Both scans are of the instant t on our clock: one frame, stamped t.
     EXPECT_EQ(m.utime, t) << k;
     ASSERT_EQ(m.nscans, 2);
-    EXPECT_EQ(m.scan_utimes[0], t);
+    EXPECT_EQ(m.scan_utimes[0], t + 100'000);  // as the left driver stamped it
     EXPECT_EQ(m.status, ssm::track_list_t::STATUS_FAULT);
     EXPECT_NE(m.status_text.find("clock skew"), std::string::npos) << m.status_text;
     EXPECT_NE(m.status_text.find("scanner_left"), std::string::npos) << m.status_text;

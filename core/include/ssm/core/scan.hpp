@@ -2,6 +2,7 @@
 // One scan of one 2-D laser scanner as the core sees it (the LCM type is
 // converted at the process boundary), and its validation against the
 // scanner geometry of the cell configuration.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,10 +13,13 @@ namespace ssm::core {
 
 struct Scan {
   std::string scanner_id;
-  TimeUs stamp_us = 0;            // measurement time
+  TimeUs stamp_us = 0;            // measurement time, on the consumer's clock
   double angle_min_rad = 0.0;     // bearing of beam 0 in the scanner frame
   double angle_increment_rad = 0.0;
   std::vector<float> ranges_m;    // 0 = no echo
+  // stamp_us as the sender stamped it, on its clock, when the consumer
+  // corrected it for clock skew (docs/time.md): the scan's identity in a log.
+  std::optional<TimeUs> sender_stamp_us;
 };
 
 // Why a scan was rejected; empty when it is usable. Checks: beam count and
