@@ -1,5 +1,6 @@
 #include "tracker_config.hpp"
 
+#include "ssm/common/auth_config.hpp"
 #include "ssm/core/config.hpp"
 #include "ssm/core/key_file.hpp"
 
@@ -28,26 +29,7 @@ int positive_int_or(const config::Reader& r, std::string_view key, int fallback)
 void read_scan_auth(const config::Reader& r, const std::filesystem::path& file, ScanAuth& a) {
   if (!r.valid()) return;
   r.reject_unknown({"key_files", "senders"});
-  const YAML::Node files = r.node()["key_files"];
-  if (!files) {
-    r.problem("key_files", "missing");
-  } else if (!files.IsSequence() || files.size() < 1 || files.size() > 2) {
-    r.problem("key_files", "must list one key file, or two during a key changeover");
-  } else {
-    for (std::size_t i = 0; i < files.size(); ++i) {
-      const std::string key = "key_files[" + std::to_string(i) + "]";
-      const std::string name = files[i].IsScalar() ? files[i].as<std::string>() : std::string();
-      if (name.empty()) {
-        r.problem(key, "must be a file name");
-        continue;
-      }
-      std::string error;
-      if (const auto k = core::load_key_file(config::resolve_path(file, name), error))
-        a.keys.push_back(*k);
-      else
-        r.problem(key, error);
-    }
-  }
+  a.keys = common::read_key_files(r, file);
   const YAML::Node senders = r.node()["senders"];
   if (!senders) {
     r.problem("senders", "missing (scanner id -> sender name, e.g. {left: scanner_left})");

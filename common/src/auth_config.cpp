@@ -38,14 +38,20 @@ InputAuth read_input_auth(const config::Reader& r, const std::filesystem::path& 
   if (!r.valid()) return a;
   r.reject_unknown({"sender", "key_files"});
   a.sender = required_text(r, "sender");
-  if (!r.has("key_files")) {
-    r.problem("key_files", "missing");
-    return a;
-  }
+  a.keys = read_key_files(r, config_file);
+  return a;
+}
+
+std::vector<core::AuthKey> read_key_files(const config::Reader& r, const std::filesystem::path& config_file) {
+  std::vector<core::AuthKey> keys;
   const YAML::Node files = r.node()["key_files"];
+  if (!files) {
+    r.problem("key_files", "missing");
+    return keys;
+  }
   if (!files.IsSequence() || files.size() < 1 || files.size() > 2) {
     r.problem("key_files", "must list one key file, or two during a key changeover");
-    return a;
+    return keys;
   }
   for (std::size_t i = 0; i < files.size(); ++i) {
     const std::string key = "key_files[" + std::to_string(i) + "]";
@@ -56,11 +62,11 @@ InputAuth read_input_auth(const config::Reader& r, const std::filesystem::path& 
     }
     std::string error;
     if (const auto k = core::load_key_file(config::resolve_path(config_file, name), error))
-      a.keys.push_back(*k);
+      keys.push_back(*k);
     else
       r.problem(key, error);
   }
-  return a;
+  return keys;
 }
 
 core::AuthKey load_key_or_throw(const std::filesystem::path& file) {

@@ -13,17 +13,14 @@
 #include "ssm/core/key_file.hpp"
 #include "ssm/logger/lcm_types.hpp"
 #include "ssm/logger/log_writer.hpp"
+#include "auth_test_keys.hpp"
 #include "test_messages.hpp"
 #include "test_util.hpp"
 
 namespace ssm::logger {
 namespace {
 
-core::AuthKey key_of(uint8_t fill) {
-  core::AuthKey k;
-  k.fill(fill);
-  return k;
-}
+using testing::key_of;
 
 class VerifyTest : public ::testing::Test {
  protected:

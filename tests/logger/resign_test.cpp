@@ -7,17 +7,14 @@
 
 #include "ssm/common/signed_channel.hpp"
 #include "ssm/logger/replayer.hpp"
+#include "auth_test_keys.hpp"
 #include "test_messages.hpp"
 #include "test_util.hpp"
 
 namespace ssm::logger {
 namespace {
 
-core::AuthKey key_of(uint8_t fill) {
-  core::AuthKey k;
-  k.fill(fill);
-  return k;
-}
+using testing::key_of;
 
 template <typename Msg>
 Msg decode(const std::vector<uint8_t>& bytes) {

@@ -30,6 +30,9 @@ SigningConfig read_signing(const config::Reader& r, const std::filesystem::path&
 // whose windows and skew bound the caller sets.
 InputAuth read_input_auth(const config::Reader& r, const std::filesystem::path& config_file);
 
+// Reads `key_files: [1 or 2 files]` of `r` (required), each problem by its key.
+std::vector<core::AuthKey> read_key_files(const config::Reader& r, const std::filesystem::path& config_file);
+
 // For command-line programs: loads one key file or throws std::runtime_error naming it.
 core::AuthKey load_key_or_throw(const std::filesystem::path& file);
 
