@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # run_trial.sh SCENARIO OUTDIR [--mode static|dynamic|directional] [--tracker NAME]
-#              [--frames N] [--bin DIR]
+#              [--frames N] [--bin DIR] [--launch FILE]
 #
 # One simulated trial end to end (SPEC section 12), inside a private network
 # namespace (created here unless already inside one):
@@ -9,6 +9,8 @@
 #      (launch_scripts/cells/sim_trial.yaml via ssm_launch), for the scenario's duration_s less 2 s
 #   3. stop everything, the robot first (STOP, then the bridge, then the rest)
 #   4. ssm_report OUTDIR/trial.lcm --out OUTDIR
+# --launch FILE: the trial phase's launch file instead of cells/sim_trial.yaml (a
+# copy with changes, e.g. one process's env to run it under libfaketime).
 # Leaves OUTDIR/trial.lcm, OUTDIR/report.json, OUTDIR/*.png, OUTDIR/background.yaml and
 # one log per process in OUTDIR/processes/{background,trial}/NAME.log.
 # Exit: 0 every event passed and no process crashed; 1 an event failed or a process
@@ -22,13 +24,14 @@ die() { echo "run_trial.sh: $*" >&2; exit 2; }
 [[ $# -ge 2 ]] || usage
 scenario=$1 outdir=$2
 shift 2
-mode="" tracker=legs frames=50 bin=${SSM_BIN:-$root/build/bin}
+mode="" tracker=legs frames=50 bin=${SSM_BIN:-$root/build/bin} launch_file=$here/cells/sim_trial.yaml
 while [[ $# -gt 0 ]]; do
   case $1 in
     --mode) mode=${2:?--mode needs a value}; shift 2 ;;
     --tracker) tracker=${2:?--tracker needs a value}; shift 2 ;;
     --frames) frames=${2:?--frames needs a value}; shift 2 ;;
     --bin) bin=${2:?--bin needs a value}; shift 2 ;;
+    --launch) launch_file=${2:?--launch needs a value}; shift 2 ;;
     -h|--help) usage ;;
     *) die "unknown argument '$1'" ;;
   esac
@@ -43,7 +46,7 @@ bin=$(cd "$bin" 2>/dev/null && pwd) || die "binary directory '$bin' not found (b
 if [[ "${SSM_IN_NETNS:-}" != 1 ]]; then
   [[ $(id -u) == 0 ]] || die "needs root for a private network namespace (unshare --net); run as root or inside one with SSM_IN_NETNS=1"
   exec "$here/in_netns.sh" "$0" "$scenario" "$outdir" --tracker "$tracker" --frames "$frames" --bin "$bin" \
-      ${mode:+--mode "$mode"}
+      --launch "$launch_file" ${mode:+--mode "$mode"}
 fi
 
 missing=()
@@ -71,7 +74,9 @@ vars=(--set "SCENARIO=$scenario" --set "OUTDIR=$outdir" --set "LCM_URL=$LCM_DEFA
       --set "MODE=$mode" --set "TRACKER=$tracker" --set "FRAMES=$frames" --set "BIN=$bin")
 bg_cfg=(-c "$here/cells/sim_background.yaml" --set "SCENARIO=$scenario" --set "OUTDIR=$outdir"
         --set "LCM_URL=$LCM_DEFAULT_URL" --set "FRAMES=$frames" --set "BIN=$bin")
-trial_cfg=(-c "$here/cells/sim_trial.yaml" "${vars[@]}")
+[[ -f $launch_file ]] || die "launch file '$launch_file' not found"
+launch_file=$(cd "$(dirname "$launch_file")" && pwd)/$(basename "$launch_file")
+trial_cfg=(-c "$launch_file" "${vars[@]}")
 cd "$root"  # relative config paths in the launch files are from the project root
 rm -rf "$outdir/processes" "$outdir/trial.lcm" "$outdir/report.json" "$outdir/background.yaml"
 

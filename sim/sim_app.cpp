@@ -20,6 +20,7 @@ SimApp::SimApp(lcm::LCM& lcm, const common::Clock& clock, core::Scenario scenari
       scenario_(std::move(scenario)),
       options_(std::move(options)),
       start_us_(clock.now_utime()),
+      start_mono_(clock.now_mono()),
       health_(lcm, "ssm_sim", scenario_.name, 2.0) {
   if (options_.empty) scenario_.humans.clear();
   for (std::size_t i = 0; i < scenario_.cell.scanners.size(); ++i) {
@@ -34,7 +35,9 @@ SimApp::SimApp(lcm::LCM& lcm, const common::Clock& clock, core::Scenario scenari
                scenario_.humans.size(), scanners_.size());
 }
 
-double SimApp::elapsed_s() const { return core::us_to_s(clock_.now_utime() - start_us_); }
+// Monotonic: a wall-clock step on the sim's host neither stalls nor jumps the
+// simulated devices (their watchdogs included).
+double SimApp::elapsed_s() const { return core::us_to_s(clock_.now_mono() - start_mono_); }
 
 core::Scene SimApp::scene_at(double t_s) const {
   core::Scene scene;
@@ -62,7 +65,7 @@ void SimApp::publish_truth(double t_s) {
   if (msg.contact) health_.count("contact_samples");
 }
 
-void SimApp::publish_health(core::TimeUs now_us) {
+void SimApp::publish_health() {
   std::uint64_t sent = 0, clients = 0, dropped = 0, unplugged = 0;
   for (const auto& s : scanners_) {
     sent += s->stats().telegrams_sent;
@@ -81,7 +84,7 @@ void SimApp::publish_health(core::TimeUs now_us) {
   health_.set("robot_line_errors", static_cast<double>(robot_->stats().line_errors));
   health_.set("robot_watchdog_stops", static_cast<double>(robot_->stats().watchdog_stops));
   health_.set("truth_published", static_cast<double>(truth_published_));
-  if (health_.maybe_publish(now_us)) late_max_s_ = 0.0;   // the max over each HEALTH period
+  if (health_.maybe_publish(clock_)) late_max_s_ = 0.0;   // the max over each HEALTH period
 }
 
 void SimApp::apply_faults(double t_s) {
@@ -133,7 +136,7 @@ bool SimApp::run_once() {
     next_truth_s_ += period;
     if (next_truth_s_ < t) next_truth_s_ = t + period;
   }
-  publish_health(clock_.now_utime());
+  publish_health();
   return true;
 }
 

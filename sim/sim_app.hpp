@@ -41,7 +41,7 @@ class SimApp {
   core::Scene scene_at(double t_s) const;
   std::vector<TruthHuman> humans_at(double t_s) const;
   void publish_truth(double t_s);
-  void publish_health(core::TimeUs now_us);
+  void publish_health();
   void apply_faults(double t_s);   // scenario faults: scanners unplugged and back
   void spin_until(double t_s) const;
 
@@ -49,7 +49,8 @@ class SimApp {
   const common::Clock& clock_;
   core::Scenario scenario_;
   SimOptions options_;
-  core::TimeUs start_us_;
+  core::TimeUs start_us_;    // wall clock at the start: ground-truth stamps are start_us_ + scenario time
+  core::TimeUs start_mono_;  // scenario time runs on the monotonic clock (as a device's clock would)
   std::vector<std::unique_ptr<ScannerServer>> scanners_;
   std::unique_ptr<RobotServer> robot_;
   common::HealthReporter health_;

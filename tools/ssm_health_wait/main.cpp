@@ -74,8 +74,8 @@ int main(int argc, char** argv) {
   }
   lcm.subscribe(l.channel, &Listener::on, &l);
   ssm::common::SystemClock clock;
-  const auto deadline = clock.now_utime() + ssm::core::s_to_us(timeout_s);
-  while (!ssm::common::shutdown_requested() && clock.now_utime() < deadline) {
+  const auto deadline = clock.now_mono() + ssm::core::s_to_us(timeout_s);
+  while (!ssm::common::shutdown_requested() && clock.now_mono() < deadline) {
     lcm.handleTimeout(20);
     if (!list && l.matched) return 0;
   }

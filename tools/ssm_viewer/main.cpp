@@ -41,13 +41,13 @@ int run_live(const ssm::core::CellConfig& cell, const std::string& url, const ss
   const auto view = ssm::tools::fit_view(ssm::tools::scene_from_cell(cell), px_per_m);
   const auto start = clock.now_utime();
   cv::namedWindow("ssm_viewer", cv::WINDOW_AUTOSIZE);
-  auto next_frame = start;
+  auto next_frame_mono = clock.now_mono();
   while (!ssm::common::shutdown_requested()) {
     lcm.handleTimeout(10);
-    const auto now = clock.now_utime();
-    health.maybe_publish(now);
-    if (now < next_frame) continue;
-    next_frame = now + 50'000;  // 20 frames per second
+    health.maybe_publish(clock);
+    if (clock.now_mono() < next_frame_mono) continue;
+    next_frame_mono = clock.now_mono() + 50'000;  // 20 frames per second
+    const auto now = clock.now_utime();  // the messages' stamps are epoch time
     cv::imshow("ssm_viewer", ssm::tools::render_scene(builder.scene(now, start), view));
     const int key = cv::waitKey(1);
     if (key == 'q' || key == 27) break;
