@@ -362,8 +362,11 @@ void BridgeApp::on_state(const rl::State& s, TimeUs now) {
   last_state_seq_ = s.seq;
 
   const TimeUs controller_us = static_cast<TimeUs>(std::llround(s.time_s * 1e6));
-  // The controller's clock mapped onto our wall clock (the stamps are epoch time).
-  const TimeUs utime = controller_clock_.update(controller_us, clock_.now_utime());
+  // The controller's clock mapped onto our monotonic clock (a wall-clock step
+  // never disturbs the estimate), then onto the epoch clock as it reads now:
+  // the stamps are epoch time (docs/time.md).
+  epoch_minus_mono_us_ = clock_.now_utime() - now;
+  const TimeUs utime = controller_clock_.update(controller_us, now) + epoch_minus_mono_us_;
   if (controller_clock_.resets() != clock_resets_seen_) {
     health_.count("controller_clock_resets", controller_clock_.resets() - clock_resets_seen_);
     clock_resets_seen_ = controller_clock_.resets();
@@ -441,7 +444,8 @@ void BridgeApp::update_health(TimeUs now) {
   health_.set("sent_op", sent_ ? static_cast<double>(sent_->op) : -1.0);
   if (const auto t = gate_.last_accepted_mono()) health_.set("monitor_command_age_s", core::us_to_s(now - *t));
   if (last_state_mono_) health_.set("state_age_s", core::us_to_s(now - *last_state_mono_));
-  if (controller_clock_.initialized()) health_.set("clock_offset_s", core::us_to_s(controller_clock_.offset_us()));
+  if (controller_clock_.initialized())
+    health_.set("clock_offset_s", core::us_to_s(controller_clock_.offset_us() + epoch_minus_mono_us_));
   health_.set("acks_pending", static_cast<double>(acks_.pending()));
   command_in_.report(health_, now);  // "clock_ahead_ms", "accepted"
   const auto skew = command_in_.skew_fault(now);

@@ -80,6 +80,7 @@ class BridgeApp {
   core::RobotCircleTracker circles_;
   core::AckTracker acks_;
   core::ClockOffsetEstimator controller_clock_;
+  core::DurationUs epoch_minus_mono_us_ = 0;  // wall minus monotonic clock at the last STATE
   core::LineSplitter splitter_{core::robot_line::kMaxLineBytes};
   TcpLink tcp_;
 

@@ -123,9 +123,12 @@ void DriverApp::publish_scan(const cola::DecodedScan& scan, core::TimeUs arrival
   const core::TimeUs device_scan_us = unwrap_.unwrap(raw_scan);
   const core::TimeUs device_tx_us = core::DeviceClockUnwrapper::later(
       device_scan_us, raw_scan, static_cast<std::uint32_t>(scan.device_transmission_us));
-  // Mapped onto the host's epoch clock: utime is compared with other hosts' stamps.
-  offset_.update(device_tx_us, arrival_utime);
-  const ScanStamp stamp{offset_.to_host(device_scan_us), device_scan_us};
+  // Mapped onto the host's monotonic clock (so that a wall-clock step never
+  // disturbs the drift-tracking estimate), then onto the epoch clock as it
+  // reads now: utime is compared with other hosts' stamps (docs/time.md).
+  offset_.update(device_tx_us, arrival_mono);
+  epoch_minus_mono_us_ = arrival_utime - arrival_mono;
+  const ScanStamp stamp{offset_.to_host(device_scan_us) + epoch_minus_mono_us_, device_scan_us};
 
   if (scan.scan_time_s > 0.0) period_s_ = scan.scan_time_s;
   if (have_seq_ && scan.scan_counter != last_seq_ + 1) health_.count("seq_gaps");
@@ -159,7 +162,7 @@ void DriverApp::update_health(core::TimeUs now_mono) {
   health_.set("scan_age_s", scan_age_s);
   health_.set("last_gap_s", last_gap_s_);
   health_.set("max_gap_s", max_gap_s_);
-  health_.set("clock_offset_us", static_cast<double>(offset_.offset_us()));
+  health_.set("clock_offset_us", static_cast<double>(offset_.offset_us() + epoch_minus_mono_us_));
   health_.set("clock_resets", static_cast<double>(offset_.resets() + unwrap_.restarts()));
   health_.set("garbage_bytes", static_cast<double>(c.garbage_bytes));
   health_.set("device_errors", static_cast<double>(c.device_errors));

@@ -76,6 +76,7 @@ class DriverApp {
   TcpClient client_;
   core::cola::ScanStream stream_;
   core::ClockOffsetEstimator offset_;
+  core::DurationUs epoch_minus_mono_us_ = 0;  // wall minus monotonic clock at the last scan
   core::DeviceClockUnwrapper unwrap_;
   core::Backoff backoff_;
   common::HealthReporter health_;

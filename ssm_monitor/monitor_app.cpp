@@ -168,6 +168,7 @@ void MonitorApp::on_occlusion(const lcm::ReceiveBuffer* rbuf, const std::string&
 void MonitorApp::collect_channel_faults(TimeUs now_mono) {
   channel_faults_.clear();
   rogue_inputs_.clear();
+  rogue_input_count_ = 0;
   const core::DurationUs hold_us = core::s_to_us(s_.decision.hold_time_s);
   common::SignedInput* inputs[] = {&tracks_in_, &robot_in_, &occlusion_in_};
   for (common::SignedInput* in : inputs) {
@@ -175,6 +176,7 @@ void MonitorApp::collect_channel_faults(TimeUs now_mono) {
     if (in->rogue(now_mono, hold_us)) {
       channel_faults_.push_back(in->rogue_reason());
       rogue_inputs_ += (rogue_inputs_.empty() ? "" : ",") + in->channel();
+      ++rogue_input_count_;
     } else if (auto skew = in->skew_fault(now_mono)) {
       channel_faults_.push_back(*skew);
     }
@@ -247,8 +249,7 @@ void MonitorApp::update_health(TimeUs now) {
   tracks_in_.report(health_, now);
   robot_in_.report(health_, now);
   if (core::needs_occlusion(s_.decision)) occlusion_in_.report(health_, now);
-  health_.set("rogue_inputs", static_cast<double>(std::count(rogue_inputs_.begin(), rogue_inputs_.end(), ',') +
-                                                  (rogue_inputs_.empty() ? 0 : 1)));
+  health_.set("rogue_inputs", static_cast<double>(rogue_input_count_));
   const auto& a = decision_.ages;
   health_.set("tracks_age_s", a.tracks_s);
   health_.set("robot_age_s", a.robot_s);

@@ -76,6 +76,7 @@ class MonitorApp {
   common::SignedInput tracks_in_, robot_in_, occlusion_in_;
   std::vector<std::string> channel_faults_;
   std::string rogue_inputs_;
+  int rogue_input_count_ = 0;
 
   std::optional<core::TracksInput> tracks_;
   std::optional<core::RobotInput> robot_;

@@ -1,7 +1,7 @@
 """Checks a trial log against rogue inputs (tests/integration/test_rogue_inputs.sh).
 
-Usage: rogue_check.py REPORT_JSON DUMP_JSONL SPEC...
-SPEC = KIND:CHANNEL:NEEDLE, KIND one of
+Usage: rogue_check.py REPORT_JSON DUMP_JSONL ATTACK...
+ATTACK = KIND:CHANNEL:NEEDLE, KIND one of
   forged    messages on CHANNEL that the real sender did not sign: sender "rogue",
             or a tag that is all zero (unsigned) or does not come from the cell
             (the forger's wrong key: told by the unsigned/"rogue" ones around it)
@@ -69,8 +69,8 @@ def consumer(channel):
     return "tracker" if channel.startswith("SCAN_") else "ssm_monitor"
 
 
-for spec in sys.argv[3:]:
-    kind, channel, needle = spec.split(":", 2)
+for attack in sys.argv[3:]:
+    kind, channel, needle = attack.split(":", 2)
     w = window(kind, channel)
     check(w is not None, f"{kind} messages on {channel} in the log")
     a, b = w

@@ -345,7 +345,10 @@ TEST_P(BridgeWallStepTest, StopsAfterTheTimeoutOnTheMonotonicClock) {
   ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
 }
 
-INSTANTIATE_TEST_SUITE_P(BackAndForward, BridgeWallStepTest, ::testing::Values(-10'000'000, 10'000'000));
+// 0.5 s: below the controller-clock estimator's 1 s jump threshold, so only mapping onto the
+// monotonic clock (then adding wall minus monotonic) makes the stamps follow the step.
+INSTANTIATE_TEST_SUITE_P(BackAndForward, BridgeWallStepTest,
+                         ::testing::Values(-10'000'000, -500'000, 500'000, 10'000'000));
 
 TEST_F(BridgeTest, AfterItsOwnStallTheBridgeSendsTheCommandInForceAgain) {
   connect_ready();

@@ -153,6 +153,30 @@ TEST_F(DriverAppTest, StampsScansWithTheMinimumOffsetAndSplitsNothing) {
   EXPECT_EQ(app.malformed(), 0u);
 }
 
+// The device clock is mapped onto the monotonic clock and then onto the wall
+// clock as it reads now: a wall-clock step (here +0.5 s, below the estimator's
+// 1 s jump threshold) moves the stamps with it at once. Mapped onto the wall
+// clock directly, the running minimum would keep the old offset and the scans
+// would look 0.5 s old for as long as the drift allowance takes to catch up
+// (100 ppm: over an hour), which is a stale-input STOP all that time.
+TEST_F(DriverAppTest, StampsFollowAWallClockStepAtOnce) {
+  DriverApp app(lcm_, clock_, options());
+  const core::TimeUs host0 = clock_.now_utime();
+  app.run_once();
+  scanner_.accept_and_read_request();
+  for (std::uint32_t k = 0; k < 4; ++k) {
+    const std::uint32_t scan_us = 1'000'000 + 40'000 * k, tx_us = scan_us + 200'000;
+    if (k == 0) clock_.set_us(host0 + tx_us + 2'000);  // 2 ms transport delay throughout
+    else clock_.advance_us(40'000);
+    if (k == 2) clock_.step_utime(500'000);
+    scanner_.send(telegram(k, scan_us, tx_us));
+    pump(app, 3);
+    ASSERT_EQ(rx_.scans.size(), k + 1);
+    const core::DurationUs step_us = k >= 2 ? 500'000 : 0;
+    EXPECT_EQ(rx_.scans.back().utime, host0 + scan_us + 2'000 + step_us) << "scan " << k;
+  }
+}
+
 TEST_F(DriverAppTest, MalformedTelegramsAreCountedAndTheConnectionLossReported) {
   DriverApp app(lcm_, clock_, options());
   app.run_once();
