@@ -12,6 +12,7 @@
 
 #include "ssm/common/signed_channel.hpp"
 #include "ssm/laser_scan_t.hpp"
+#include "ssm/track_list_t.hpp"
 
 namespace {
 
@@ -64,9 +65,10 @@ void verify(benchmark::State& state, int keys_configured) {
   ssm::common::MessageSigner signer("scanner_left", signing, 1);
   signer.sign(s, s.utime);
   const std::vector<std::uint8_t> bytes = signer.bytes();
-  std::vector<ssm::core::AuthKey> keys;
-  if (keys_configured == 2) keys.push_back(key(9));  // the old key first: the worst case
-  keys.push_back(signing);
+  std::vector<ssm::core::AuthKey> raw;
+  if (keys_configured == 2) raw.push_back(key(9));  // the old key first: the worst case
+  raw.push_back(signing);
+  std::vector<ssm::core::MacKey> keys = ssm::core::prepare_keys(raw);  // as common::SignedInput holds them
   for (auto _ : state) {
     const auto r = ssm::common::check_bytes(bytes.data(), bytes.size(), keys);
     if (r != ssm::core::TagCheck::kValid) state.SkipWithError("tag did not verify");
@@ -77,6 +79,38 @@ void BM_VerifyScan(benchmark::State& state) { verify(state, 1); }
 void BM_VerifyScanTwoKeys(benchmark::State& state) { verify(state, 2); }
 BENCHMARK(BM_VerifyScan);
 BENCHMARK(BM_VerifyScanTwoKeys);
+
+// A key prepared per message (the first version): algorithm look-up,
+// allocation and key setup each time, for comparison.
+void BM_VerifyScanUnprepared(benchmark::State& state) {
+  ssm::laser_scan_t s = scan_1081();
+  ssm::common::MessageSigner signer("scanner_left", key(2), 1);
+  signer.sign(s, s.utime);
+  const std::vector<std::uint8_t> bytes = signer.bytes();
+  const std::vector<ssm::core::AuthKey> keys{key(2)};
+  for (auto _ : state) benchmark::DoNotOptimize(ssm::common::check_bytes(bytes.data(), bytes.size(), keys));
+}
+BENCHMARK(BM_VerifyScanUnprepared);
+
+// A small message (an empty TRACKS list): what the per-message overhead is.
+void BM_VerifyEmptyTracks(benchmark::State& state, bool prepared) {
+  ssm::track_list_t t{};
+  t.utime = 1'700'000'000'000'000;
+  t.tracker_name = "legs";
+  ssm::common::MessageSigner signer("tracker", key(3), 1);
+  signer.sign(t, t.utime);
+  const std::vector<std::uint8_t> bytes = signer.bytes();
+  const std::vector<ssm::core::AuthKey> raw{key(3)};
+  std::vector<ssm::core::MacKey> macs = ssm::core::prepare_keys(raw);
+  for (auto _ : state) {
+    const auto r = prepared ? ssm::common::check_bytes(bytes.data(), bytes.size(), macs)
+                            : ssm::common::check_bytes(bytes.data(), bytes.size(), raw);
+    benchmark::DoNotOptimize(r);
+  }
+  state.counters["bytes"] = static_cast<double>(bytes.size());
+}
+BENCHMARK_CAPTURE(BM_VerifyEmptyTracks, prepared, true);
+BENCHMARK_CAPTURE(BM_VerifyEmptyTracks, unprepared, false);
 
 }  // namespace
 

@@ -9,6 +9,7 @@ namespace ssm::common {
 SignedInput::SignedInput(std::string channel, InputAuth auth, HealthReporter* health, std::string metric_prefix)
     : channel_(std::move(channel)),
       auth_(std::move(auth)),
+      macs_(core::prepare_keys(auth_.keys)),
       health_(health),
       prefix_(std::move(metric_prefix)),
       verifier_(core::ChannelPolicy{channel_, auth_.sender, auth_.max_age_us, auth_.max_future_us}),

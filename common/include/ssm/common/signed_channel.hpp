@@ -33,16 +33,24 @@ namespace ssm::common {
 
 // Encodes `msg` (trailer already filled, tag ignored) and signs the bytes.
 template <typename Msg>
-void encode_signed(Msg& msg, const core::AuthKey& key, std::vector<std::uint8_t>& out) {
+void encode_signed(Msg& msg, core::MacKey& key, std::vector<std::uint8_t>& out) {
   std::fill(std::begin(msg.auth_tag), std::end(msg.auth_tag), std::uint8_t{0});
   const int n = msg.getEncodedSize();
   out.resize(static_cast<std::size_t>(n));
   msg.encode(out.data(), 0, n);
-  core::sign_encoding(out, key);
+  key.sign_encoding(out);
   std::copy(out.end() - static_cast<std::ptrdiff_t>(core::kAuthTagBytes), out.end(), std::begin(msg.auth_tag));
+}
+template <typename Msg>
+void encode_signed(Msg& msg, const core::AuthKey& key, std::vector<std::uint8_t>& out) {
+  core::MacKey mac(key);
+  encode_signed(msg, mac, out);
 }
 
 // Checks the tag at the end of an encoded message against the keys.
+inline core::TagCheck check_bytes(const void* data, std::size_t size, std::span<core::MacKey> keys) {
+  return core::check_encoding({static_cast<const std::uint8_t*>(data), size}, keys);
+}
 inline core::TagCheck check_bytes(const void* data, std::size_t size, std::span<const core::AuthKey> keys) {
   return core::check_encoding({static_cast<const std::uint8_t*>(data), size}, keys);
 }
@@ -74,7 +82,7 @@ class MessageSigner {
 
  private:
   std::string sender_;
-  core::AuthKey key_;
+  core::MacKey key_;
   std::int64_t seq_;
   std::vector<std::uint8_t> buf_;
 };
@@ -98,7 +106,7 @@ class SignedInput {
   // counted, logged (rate-limited, "rogue") and leaves everything as it was.
   template <typename Msg>
   bool accept(const void* data, std::size_t size, const Msg& msg, core::TimeUs now_utime, core::TimeUs now_mono) {
-    const core::TagCheck tag = check_bytes(data, size, auth_.keys);
+    const core::TagCheck tag = check_bytes(data, size, macs_);
     // Every message the real sender signed tells its clock, even one that is
     // then refused (a fast clock's first message lies outside the window until
     // the estimate has it). A replayed one's old sent_utime cannot lower the minimum.
@@ -137,6 +145,7 @@ class SignedInput {
 
   std::string channel_;
   InputAuth auth_;
+  std::vector<core::MacKey> macs_;  // auth_.keys, prepared once
   HealthReporter* health_;
   std::string prefix_;
   core::ChannelVerifier verifier_;

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 namespace ssm::core {
 
@@ -19,6 +20,31 @@ inline constexpr std::size_t kAuthKeyBytes = 32;
 inline constexpr std::size_t kAuthTagBytes = 32;
 using AuthKey = std::array<std::uint8_t, kAuthKeyBytes>;
 using AuthTag = std::array<std::uint8_t, kAuthTagBytes>;
+
+// One key with its HMAC state prepared once: a tag then costs only hashing the
+// message, with no algorithm look-up, allocation or key setup per message (in a
+// running pipeline those cost several times the hashing of a small message,
+// with cold caches). Not thread-safe: each signer and input owns its own.
+class MacKey {
+ public:
+  explicit MacKey(const AuthKey& key);
+  ~MacKey();
+  MacKey(const MacKey& other) : MacKey(other.key_) {}
+  MacKey& operator=(const MacKey& other);
+  MacKey(MacKey&& other) noexcept;
+  MacKey& operator=(MacKey&& other) noexcept;
+
+  // HMAC-SHA256 of `encoded` with its last kAuthTagBytes taken as zeros.
+  AuthTag tag_of_encoding(std::span<const std::uint8_t> encoded);
+  // Writes the tag into the last kAuthTagBytes of `encoded`.
+  void sign_encoding(std::span<std::uint8_t> encoded);
+  const AuthKey& key() const { return key_; }
+
+ private:
+  AuthKey key_;
+  void* ctx_ = nullptr;  // EVP_MAC_CTX with the key set (OpenSSL)
+};
+std::vector<MacKey> prepare_keys(std::span<const AuthKey> keys);
 
 // HMAC-SHA256 of `encoded` with its last kAuthTagBytes replaced by zeros.
 // `encoded` must be at least kAuthTagBytes long.
@@ -36,6 +62,8 @@ const char* to_string(TagCheck t);
 
 // Checks the tag at the end of `encoded` against every key (two during a key
 // changeover). Constant-time comparison. A buffer shorter than a tag is kInvalid.
+TagCheck check_encoding(std::span<const std::uint8_t> encoded, std::span<MacKey> keys);
+// The same with keys prepared for this call only (tools, tests).
 TagCheck check_encoding(std::span<const std::uint8_t> encoded, std::span<const AuthKey> keys);
 
 }  // namespace ssm::core

@@ -50,7 +50,7 @@ class Resigner {
   template <typename Msg>
   Result redo(const uint8_t* data, std::size_t size, const ReplayTimeMap& map, core::TimeUs now_utime);
 
-  core::AuthKey key_;
+  core::MacKey key_;  // prepared once for every message
   int64_t first_seq_;
   std::map<std::string, int64_t, std::less<>> seq_;
   std::vector<uint8_t> buf_;
