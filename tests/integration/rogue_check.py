@@ -66,6 +66,8 @@ def window(kind, channel):
 
 
 def consumer(channel):
+    if channel == "SSM_COMMAND":
+        return "robot_bridge"
     return "tracker" if channel.startswith("SCAN_") else "ssm_monitor"
 
 
@@ -106,6 +108,8 @@ for attack in sys.argv[3:]:
         counts = {n: v for n, v in counts.items() if n.startswith("tracks_")}
     elif channel == "ROBOT_CIRCLES":
         counts = {n: v for n, v in counts.items() if n.startswith("robot_")}
+    elif channel == "SSM_COMMAND":  # the bridge's command input counts without a prefix
+        counts = {n: v for n, v in counts.items() if n.startswith("rejected_")}
     want = {"forged": ["unsigned", "bad_tag", "unknown_sender"], "replayed": [], "second": ["replayed"]}[kind]
     for reason in want:
         check(any(n.endswith("rejected_" + reason) and v > 0 for n, v in counts.items()),

@@ -19,9 +19,10 @@
 # with a reason naming the attacked channel (the tracker's fault reason for the
 # scans; "rogue" for the replay, which attacks every channel at once; the two
 # processes for the second tracker) from 0.1 s after the first rogue message to
-# the end of the window, and
-# the robot is at rest from 0.5 s after it; HEALTH of each consumer counts the
-# rejections by reason; SSM_STATUS names the channel under attack.
+# the end of the window, and the robot is at rest from 0.5 s after it; HEALTH
+# of each consumer (monitor, tracker for the scans, bridge for the replayed
+# commands) counts the rejections by reason; SSM_STATUS names the channel
+# under attack.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 need_bins fail ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_report ssm_logtool \
@@ -87,7 +88,7 @@ stop_all_bg
 grep -q "TRACKS" "$work/tracker2.err" || { tail -5 "$work/tracker2.err"; fail "the second tracker did not run"; }
 dump "$work/t2.jsonl" "$work/t2/trial.lcm"
 python3 "$SRC/tests/integration/rogue_check.py" "$work/t2/report.json" "$work/t2.jsonl" \
-  replayed:TRACKS:rogue replayed:SCAN_left:rogue replayed:ROBOT_CIRCLES:rogue \
+  replayed:TRACKS:rogue replayed:SCAN_left:rogue replayed:ROBOT_CIRCLES:rogue replayed:SSM_COMMAND:rogue \
   "second:TRACKS:two processes named 'tracker'" || fail "trial 2 checks"
 [[ $trial_rc == 0 ]] || fail "trial 2: run_trial.sh exited $trial_rc"
 echo PASS
