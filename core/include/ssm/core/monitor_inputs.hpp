@@ -62,7 +62,7 @@ struct MonitorInputs {
   // messages within the hold time) or a sender's clock too far ahead, each a
   // reason naming the channel. Any one is a STOP (a person may be hidden
   // behind a forgery; a fast clock makes old data look fresh).
-  std::span<const std::string> channel_faults;
+  std::span<const std::string> channel_faults{};
 };
 
 }  // namespace ssm::core

@@ -19,7 +19,7 @@ struct Scan {
   std::vector<float> ranges_m;    // 0 = no echo
   // stamp_us as the sender stamped it, on its clock, when the consumer
   // corrected it for clock skew (docs/time.md): the scan's identity in a log.
-  std::optional<TimeUs> sender_stamp_us;
+  std::optional<TimeUs> sender_stamp_us{};
 };
 
 // Why a scan was rejected; empty when it is usable. Checks: beam count and
