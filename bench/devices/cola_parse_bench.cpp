@@ -1,4 +1,4 @@
-// CoLa-A benchmarks for the device layer (SPEC section 14 style: measured, not
+// CoLa-A benchmarks for the device layer (speed targets are measured, not
 // timed tests): parse + decode of one 1081-beam telegram as the simulator
 // sends it (DIST1 + RSSI1), the streaming path the driver runs (ScanStream fed
 // one telegram per read), and the simulator's cost of making one telegram

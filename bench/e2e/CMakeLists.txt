@@ -1,4 +1,4 @@
-# End-to-end latency benchmark (SPEC section 14, issue 6 item 6): the analysis
+# End-to-end latency benchmark (target: scan utime to SSM_COMMAND p99 <= 2 ms): the analysis
 # of a recorded pipeline run (run_e2e.sh records it). Not a Google Benchmark:
 # the pipeline runs as separate processes, and the numbers come from the log.
 add_library(ssm_e2e_latency STATIC e2e_analysis.cpp e2e_log.cpp e2e_report.cpp)

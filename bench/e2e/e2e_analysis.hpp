@@ -1,5 +1,5 @@
 #pragma once
-// End-to-end latency analysis of a recorded trial (SPEC section 14): from a
+// End-to-end latency analysis of a recorded trial (target p99 <= 2 ms, bench/e2e/README.md): from a
 // scan's utime (measurement time, host clock) to the SSM_COMMAND it caused,
 // split into the driver, tracker and monitor stages by the log's event times
 // (the logger's receive times: one host, one clock).

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
   app.add_option("--tracks-channel", ch.tracks, "track_list_t channel")->capture_default_str();
   app.add_option("--status-channel", ch.status, "ssm_status_t channel")->capture_default_str();
   app.add_option("--command-channel", ch.command, "ssm_command_t channel")->capture_default_str();
-  app.add_option("--target-p99-ms", target_ms, "p99 target reported against (SPEC section 14)")
+  app.add_option("--target-p99-ms", target_ms, "p99 target reported against (default 2 ms)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   app.add_option("--sender", sender, "the monitor's sender name; other senders' commands are ignored")

@@ -17,7 +17,7 @@ struct ReportInfo {
   double warmup_s = 0.0;
   bool stall_probe = false;       // a stall file was given
   int stalls = 0;                 // machine stalls in it
-  std::int64_t stall_max_us = 0;  // SPEC section 14: p99 <= 2 ms of software latency
+  std::int64_t stall_max_us = 0;  // target: p99 <= 2 ms of software latency
 };
 
 void write_table(std::ostream& out, const ReportInfo& info, const Analysis& a);

@@ -2,7 +2,7 @@
 # run_e2e.sh [--seconds N] [--out DIR] [--mode static|dynamic|directional]
 #            [--tracker legs|pcl] [--frames N] [--bin DIR] [--rt]
 #
-# End-to-end latency benchmark (SPEC section 14; bench/e2e/README.md): the real
+# End-to-end latency benchmark (bench/e2e/README.md): the real
 # processes (ssm_sim, two scanner_drivers, tracker, ssm_monitor, robot_bridge,
 # ssm_logger) over real LCM multicast inside a private network namespace
 # (created here unless already inside one), on config/scenarios/bench_e2e_latency.yaml

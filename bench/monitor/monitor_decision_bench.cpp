@@ -1,4 +1,4 @@
-// core::decide for 10 humans x 4 robot circles (SPEC section 14, target <= 20 us).
+// core::decide for 10 humans x 4 robot circles (target <= 20 us).
 // Config as config/ssm_monitor/nist.yaml (slow caps list, hysteresis, hold);
 // humans 1.5-5 m away and walking, so every decision evaluates slow caps too.
 // Run: build/bin/bench_monitor_decision

@@ -1,4 +1,4 @@
-# Tracker benchmarks (SPEC section 14): per-frame time per implementation and
+# Tracker benchmarks (targets in bench/tracker/README.md): per-frame time per implementation and
 # number of people, dynamic occlusion per frame, offline re-tracking speed.
 if(NOT TARGET ssm_retrack_lib)
   return()
