@@ -42,7 +42,10 @@ enable_testing()
 add_subdirectory(core)
 
 if(SSM_CORE_TESTS_ONLY)
+  # The sanitizer job: the pure libraries (core, LCM wire format) and their tests.
+  add_subdirectory(logger/wire)
   add_subdirectory(tests/core)
+  add_subdirectory(tests/logger/wire)
   return()
 endif()
 

@@ -8,7 +8,7 @@
 
 #include "robot_bridge/lcm_convert.hpp"
 #include "ssm/common/command_codec.hpp"
-#include "ssm/core/speed_cap.hpp"
+#include "ssm/core/safety/speed_cap.hpp"
 
 namespace ssm::robot_bridge {
 

@@ -18,12 +18,12 @@
 #include "ssm/common/clock.hpp"
 #include "ssm/common/health.hpp"
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/ack_tracker.hpp"
-#include "ssm/core/clock_offset.hpp"
-#include "ssm/core/command_gate.hpp"
-#include "ssm/core/line_splitter.hpp"
-#include "ssm/core/robot_circles.hpp"
-#include "ssm/core/robot_line.hpp"
+#include "ssm/core/devices/ack_tracker.hpp"
+#include "ssm/core/base/clock_offset.hpp"
+#include "ssm/core/safety/command_gate.hpp"
+#include "ssm/core/base/line_splitter.hpp"
+#include "ssm/core/cell/robot_circles.hpp"
+#include "ssm/core/devices/robot_line.hpp"
 
 namespace ssm::robot_bridge {
 

@@ -14,10 +14,10 @@
 
 #include "ssm/common/auth_config.hpp"
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/config.hpp"
-#include "ssm/core/robot_model.hpp"
-#include "ssm/core/time.hpp"
-#include "ssm/core/velocity_filter.hpp"
+#include "ssm/core/base/config.hpp"
+#include "ssm/core/cell/robot_model.hpp"
+#include "ssm/core/base/time.hpp"
+#include "ssm/core/cell/velocity_filter.hpp"
 
 namespace ssm::robot_bridge {
 

@@ -3,9 +3,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "ssm/core/robot_circles.hpp"
-#include "ssm/core/robot_line.hpp"
-#include "ssm/core/time.hpp"
+#include "ssm/core/cell/robot_circles.hpp"
+#include "ssm/core/devices/robot_line.hpp"
+#include "ssm/core/base/time.hpp"
 #include "ssm/robot_circles_t.hpp"
 #include "ssm/robot_state_t.hpp"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "lcm_convert.hpp"
-#include "ssm/core/cola_a.hpp"
+#include "ssm/core/devices/cola_a.hpp"
 
 namespace ssm::scanner_driver {
 

@@ -17,10 +17,10 @@
 #include "ssm/common/clock.hpp"
 #include "ssm/common/health.hpp"
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/backoff.hpp"
-#include "ssm/core/clock_offset.hpp"
-#include "ssm/core/cola_stream.hpp"
-#include "ssm/core/device_clock.hpp"
+#include "ssm/core/base/backoff.hpp"
+#include "ssm/core/base/clock_offset.hpp"
+#include "ssm/core/devices/cola_stream.hpp"
+#include "ssm/core/base/device_clock.hpp"
 #include "tcp_client.hpp"
 
 namespace ssm::scanner_driver {

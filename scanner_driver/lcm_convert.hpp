@@ -2,8 +2,8 @@
 // The one place where core scan types become LCM messages.
 #include <string>
 
-#include "ssm/core/cola_a.hpp"
-#include "ssm/core/time.hpp"
+#include "ssm/core/devices/cola_a.hpp"
+#include "ssm/core/base/time.hpp"
 #include "ssm/laser_scan_t.hpp"
 
 namespace ssm::scanner_driver {

@@ -3,8 +3,8 @@
 #include <vector>
 
 #include "robot_server.hpp"
-#include "ssm/core/human_motion.hpp"
-#include "ssm/core/time.hpp"
+#include "ssm/core/sim/human_motion.hpp"
+#include "ssm/core/base/time.hpp"
 #include "ssm/ground_truth_t.hpp"
 
 namespace ssm::sim {

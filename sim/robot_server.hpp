@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "ssm/core/robot_motion.hpp"
-#include "ssm/core/scenario.hpp"
-#include "ssm/core/sim_controller_protocol.hpp"
+#include "ssm/core/sim/robot_motion.hpp"
+#include "ssm/core/sim/scenario.hpp"
+#include "ssm/core/devices/sim_controller_protocol.hpp"
 #include "tcp_endpoint.hpp"
 
 namespace ssm::sim {

@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "ssm/core/cell_config.hpp"
-#include "ssm/core/cola_a.hpp"
-#include "ssm/core/scan_raycast.hpp"
+#include "ssm/core/cell/cell_config.hpp"
+#include "ssm/core/devices/cola_a.hpp"
+#include "ssm/core/sim/scan_raycast.hpp"
 #include "tcp_endpoint.hpp"
 
 namespace ssm::sim {

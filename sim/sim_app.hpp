@@ -13,7 +13,7 @@
 #include "scanner_server.hpp"
 #include "ssm/common/clock.hpp"
 #include "ssm/common/health.hpp"
-#include "ssm/core/scenario.hpp"
+#include "ssm/core/sim/scenario.hpp"
 
 namespace ssm::sim {
 

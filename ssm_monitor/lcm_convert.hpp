@@ -2,8 +2,8 @@
 // The one place where ssm_monitor converts between core and LCM types.
 #include <string>
 
-#include "ssm/core/monitor_decision.hpp"
-#include "ssm/core/monitor_inputs.hpp"
+#include "ssm/core/safety/monitor_decision.hpp"
+#include "ssm/core/safety/monitor_inputs.hpp"
 #include "ssm/occlusion_map_t.hpp"
 #include "ssm/robot_circles_t.hpp"
 #include "ssm/ssm_status_t.hpp"

@@ -6,7 +6,7 @@
 #include <chrono>
 
 #include "ssm/common/command_codec.hpp"
-#include "ssm/core/command_gate.hpp"
+#include "ssm/core/safety/command_gate.hpp"
 #include "ssm/health_t.hpp"
 #include "ssm_monitor/lcm_convert.hpp"
 

@@ -15,8 +15,8 @@
 #include "ssm/common/clock.hpp"
 #include "ssm/common/health.hpp"
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/command_gate.hpp"
-#include "ssm/core/monitor_decision.hpp"
+#include "ssm/core/safety/command_gate.hpp"
+#include "ssm/core/safety/monitor_decision.hpp"
 #include "ssm_monitor/monitor_settings.hpp"
 
 namespace ssm::monitor {

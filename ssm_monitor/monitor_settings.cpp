@@ -1,8 +1,8 @@
 #include "ssm_monitor/monitor_settings.hpp"
 
 #include "ssm/common/auth_config.hpp"
-#include "ssm/core/key_file.hpp"
-#include "ssm/core/monitor_failsafe.hpp"
+#include "ssm/core/base/key_file.hpp"
+#include "ssm/core/safety/monitor_failsafe.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,15 +1,15 @@
 #pragma once
 // The ssm_monitor configuration file: one `ssm_monitor:` mapping holding the
-// decision keys of core/monitor_config.hpp and the process keys below (schema
+// decision keys of core/safety/monitor_config.hpp and the process keys below (schema
 // in ssm_monitor/README.md). Every problem is listed by key path at start-up.
 #include <filesystem>
 #include <string>
 
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/message_auth.hpp"
-#include "ssm/core/config.hpp"
-#include "ssm/core/monitor_config.hpp"
-#include "ssm/core/time.hpp"
+#include "ssm/core/base/message_auth.hpp"
+#include "ssm/core/base/config.hpp"
+#include "ssm/core/safety/monitor_config.hpp"
+#include "ssm/core/base/time.hpp"
 
 namespace ssm::monitor {
 

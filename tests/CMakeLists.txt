@@ -16,7 +16,7 @@ target_include_directories(ssm_test_util INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ssm_test_util INTERFACE ssm_lcmtypes PkgConfig::LCM GTest::gtest)
 
 add_subdirectory(core)
-foreach(dir common logger scanner_driver robot_bridge tracker ssm_monitor sim tools tools_calc e2e integration launch)
+foreach(dir common logger scanner_driver robot_bridge tracker ssm_monitor sim tools e2e integration launch)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -15,7 +15,7 @@
 #include "ssm/common/clock.hpp"
 #include "ssm/common/health.hpp"
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/background.hpp"
+#include "ssm/core/tracking/background.hpp"
 #include "tracker_config.hpp"
 
 namespace ssm::tracker {

@@ -1,8 +1,8 @@
 #include "implementations.hpp"
 
-#include "ssm/core/leg_segmentation.hpp"
+#include "ssm/core/tracking/leg_segmentation.hpp"
 #ifdef SSM_HAVE_PCL
-#include "ssm/core/pcl/euclidean_clusters.hpp"
+#include "ssm/core/tracking/pcl/euclidean_clusters.hpp"
 #endif
 
 namespace ssm::tracker {

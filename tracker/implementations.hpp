@@ -1,7 +1,7 @@
 #pragma once
 // Every tracker implementation this build links, by name (--impl NAME):
 // `legs` from core, `pcl` from core/pcl when PCL was found.
-#include "ssm/core/clustering.hpp"
+#include "ssm/core/tracking/clustering.hpp"
 
 namespace ssm::tracker {
 

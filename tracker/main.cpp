@@ -9,7 +9,7 @@
 #include "ssm/common/clock.hpp"
 #include "ssm/common/process.hpp"
 #include "ssm/common/process_memory.hpp"
-#include "ssm/core/config.hpp"
+#include "ssm/core/base/config.hpp"
 #include "tracker_app.hpp"
 
 int main(int argc, char** argv) {

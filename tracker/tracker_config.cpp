@@ -1,8 +1,8 @@
 #include "tracker_config.hpp"
 
 #include "ssm/common/auth_config.hpp"
-#include "ssm/core/config.hpp"
-#include "ssm/core/key_file.hpp"
+#include "ssm/core/base/config.hpp"
+#include "ssm/core/base/key_file.hpp"
 
 namespace ssm::tracker {
 

@@ -34,9 +34,9 @@
 #include "ssm/common/auth_config.hpp"
 #include "ssm/common/signed_channel.hpp"
 
-#include "ssm/core/cell_config.hpp"
-#include "ssm/core/frame_assembler.hpp"
-#include "ssm/core/tracker_pipeline.hpp"
+#include "ssm/core/cell/cell_config.hpp"
+#include "ssm/core/tracking/frame_assembler.hpp"
+#include "ssm/core/tracking/tracker_pipeline.hpp"
 
 namespace ssm::tracker {
 

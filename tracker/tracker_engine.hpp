@@ -23,8 +23,8 @@
 #include <string>
 #include <vector>
 
-#include "ssm/core/frame_assembler.hpp"
-#include "ssm/core/tracker_pipeline.hpp"
+#include "ssm/core/tracking/frame_assembler.hpp"
+#include "ssm/core/tracking/tracker_pipeline.hpp"
 #include "ssm/health_t.hpp"
 #include "ssm/laser_scan_t.hpp"
 #include "ssm/occlusion_map_t.hpp"

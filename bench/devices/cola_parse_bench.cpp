@@ -8,10 +8,10 @@
 #include <string>
 
 #include "scanner_server.hpp"
-#include "ssm/core/cola_a.hpp"
-#include "ssm/core/cola_stream.hpp"
-#include "ssm/core/human_motion.hpp"
-#include "ssm/core/scenario.hpp"
+#include "ssm/core/devices/cola_a.hpp"
+#include "ssm/core/devices/cola_stream.hpp"
+#include "ssm/core/sim/human_motion.hpp"
+#include "ssm/core/sim/scenario.hpp"
 
 namespace {
 

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "ssm/core/command_gate.hpp"
-#include "ssm/core/monitor_decision.hpp"
+#include "ssm/core/safety/command_gate.hpp"
+#include "ssm/core/safety/monitor_decision.hpp"
 
 namespace {
 

@@ -13,9 +13,9 @@
 #include <map>
 #include <random>
 
-#include "ssm/core/scan_raycast.hpp"
-#include "ssm/core/scenario.hpp"
-#include "ssm/core/time.hpp"
+#include "ssm/core/sim/scan_raycast.hpp"
+#include "ssm/core/sim/scenario.hpp"
+#include "ssm/core/base/time.hpp"
 #include "ssm/ground_truth_t.hpp"
 #include "ssm/laser_scan_t.hpp"
 #include "ssm/logger/log_writer.hpp"

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "ssm/core/key_file.hpp"
+#include "ssm/core/base/key_file.hpp"
 
 namespace ssm::common {
 

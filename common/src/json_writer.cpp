@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "ssm/core/lcm_json.hpp"
+#include "ssm/logger/lcm_json.hpp"
 
 namespace ssm::common {
 
@@ -11,7 +11,7 @@ std::string json_escape(std::string_view s) {
   // One escaper for the project: core's, which also keeps the output valid
   // UTF-8 (a stray byte becomes its Latin-1 code point).
   std::string o;
-  core::lcm_json::append_string(o, s);
+  logger::lcm_json::append_string(o, s);
   return o;
 }
 

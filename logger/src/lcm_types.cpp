@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "ssm/core/lcm_json.hpp"
+#include "ssm/logger/lcm_json.hpp"
 
 namespace ssm::logger {
 
@@ -28,14 +28,14 @@ const std::vector<LcmSource>& embedded_lcm_sources() {
 }
 
 namespace {
-void add_embedded(core::lcm_schema::Registry& r) {
+void add_embedded(logger::lcm_schema::Registry& r) {
   for (const LcmSource& s : embedded_lcm_sources()) r.add_text(s.text, s.name);
 }
 }  // namespace
 
-const core::lcm_schema::Registry& builtin_types() {
-  static const core::lcm_schema::Registry registry = [] {
-    core::lcm_schema::Registry r;
+const logger::lcm_schema::Registry& builtin_types() {
+  static const logger::lcm_schema::Registry registry = [] {
+    logger::lcm_schema::Registry r;
     add_embedded(r);
     r.finalize();
     return r;
@@ -43,8 +43,8 @@ const core::lcm_schema::Registry& builtin_types() {
   return registry;
 }
 
-core::lcm_schema::Registry load_types(const std::vector<std::filesystem::path>& extra) {
-  core::lcm_schema::Registry r;
+logger::lcm_schema::Registry load_types(const std::vector<std::filesystem::path>& extra) {
+  logger::lcm_schema::Registry r;
   add_embedded(r);
   std::vector<std::filesystem::path> files;
   for (const auto& p : extra) {
@@ -58,7 +58,7 @@ core::lcm_schema::Registry load_types(const std::vector<std::filesystem::path>& 
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
     std::ifstream in(f);
-    if (!in) throw core::lcm_schema::ParseError(f.string() + ": cannot read");
+    if (!in) throw logger::lcm_schema::ParseError(f.string() + ": cannot read");
     std::stringstream ss;
     ss << in.rdbuf();
     r.add_text(ss.str(), f.string());
@@ -67,8 +67,8 @@ core::lcm_schema::Registry load_types(const std::vector<std::filesystem::path>& 
   return r;
 }
 
-std::string type_name(const core::lcm_schema::Registry& types, const uint8_t* data, std::size_t size) {
-  const auto fp = core::lcm_json::read_fingerprint(data, size);
+std::string type_name(const logger::lcm_schema::Registry& types, const uint8_t* data, std::size_t size) {
+  const auto fp = logger::lcm_json::read_fingerprint(data, size);
   if (!fp) return {};
   const auto* s = types.find_by_fingerprint(*fp);
   return s ? s->full_name() : std::string{};

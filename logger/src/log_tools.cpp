@@ -3,17 +3,17 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "ssm/core/lcm_json.hpp"
+#include "ssm/logger/lcm_json.hpp"
 #include "ssm/logger/lcm_types.hpp"
 #include "ssm/logger/log_writer.hpp"
 #include "ssm/logger/log_select.hpp"
 
 namespace ssm::logger {
 
-namespace json = core::lcm_json;
+namespace json = logger::lcm_json;
 
 namespace {
-std::string type_label(const core::lcm_schema::Registry& types, const EventView& ev) {
+std::string type_label(const logger::lcm_schema::Registry& types, const EventView& ev) {
   const std::string name = type_name(types, ev.data, ev.size);
   if (!name.empty()) return name;
   const auto fp = json::read_fingerprint(ev.data, ev.size);
@@ -21,7 +21,7 @@ std::string type_label(const core::lcm_schema::Registry& types, const EventView&
 }
 }  // namespace
 
-LogInfo log_info(const LogReader& reader, const core::lcm_schema::Registry& types) {
+LogInfo log_info(const LogReader& reader, const logger::lcm_schema::Registry& types) {
   LogInfo info;
   info.path = reader.path().string();
   info.events = reader.size();
@@ -79,12 +79,12 @@ void print_info(std::ostream& out, const LogInfo& info) {
   }
 }
 
-std::string dump_event_json(const core::lcm_schema::Registry& types, const EventView& ev, bool* ok) {
+std::string dump_event_json(const logger::lcm_schema::Registry& types, const EventView& ev, bool* ok) {
   std::string out = "{\"channel\":";
   json::append_string(out, ev.channel);
   out += ",\"utime\":" + std::to_string(ev.utime) + ",\"type\":";
   const auto fp = json::read_fingerprint(ev.data, ev.size);
-  const core::lcm_schema::Struct* s = fp ? types.find_by_fingerprint(*fp) : nullptr;
+  const logger::lcm_schema::Struct* s = fp ? types.find_by_fingerprint(*fp) : nullptr;
   std::string error;
   if (s) {
     try {
@@ -113,7 +113,7 @@ std::string dump_event_json(const core::lcm_schema::Registry& types, const Event
   return out;
 }
 
-DumpStats dump_log(std::ostream& out, const LogReader& reader, const core::lcm_schema::Registry& types,
+DumpStats dump_log(std::ostream& out, const LogReader& reader, const logger::lcm_schema::Registry& types,
                    const ChannelFilter& filter, double start_s, double end_s) {
   DumpStats st;
   for (const std::size_t i : select_events(reader, start_s, end_s, filter)) {

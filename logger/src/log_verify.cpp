@@ -4,8 +4,8 @@
 #include <array>
 #include <cstdio>
 
-#include "ssm/core/key_file.hpp"
-#include "ssm/core/lcm_json.hpp"
+#include "ssm/core/base/key_file.hpp"
+#include "ssm/logger/lcm_json.hpp"
 #include "ssm/logger/lcm_types.hpp"
 
 namespace ssm::logger {
@@ -49,7 +49,7 @@ LoadedKeys load_key_dir(const std::filesystem::path& path, std::vector<std::stri
   return out;
 }
 
-VerifyReport verify_log(const LogReader& reader, const core::lcm_schema::Registry& types,
+VerifyReport verify_log(const LogReader& reader, const logger::lcm_schema::Registry& types,
                         std::span<const core::AuthKey> keys) {
   std::vector<ChannelAuthCounts> ch(reader.channels().size());
   for (std::size_t i = 0; i < ch.size(); ++i) ch[i].channel = reader.channels()[i];
@@ -68,7 +68,7 @@ VerifyReport verify_log(const LogReader& reader, const core::lcm_schema::Registr
     const EventView ev = reader.event(i);
     ChannelAuthCounts& c = ch[reader.index()[i].channel_id];
     ++c.messages;
-    const auto fp = core::lcm_json::read_fingerprint(ev.data, ev.size);
+    const auto fp = logger::lcm_json::read_fingerprint(ev.data, ev.size);
     if (!fp || !fingerprint_signed(*fp)) {
       ++c.not_signed_type;
       continue;
@@ -115,7 +115,7 @@ void print_verify_json(std::ostream& out, const VerifyReport& report, std::strin
     std::string s = "{";
     if (with_name) {
       s += "\"channel\":";
-      core::lcm_json::append_string(s, c.channel);
+      logger::lcm_json::append_string(s, c.channel);
       s += ',';
     }
     s += "\"messages\":" + std::to_string(c.messages) + ",\"valid\":" + std::to_string(c.valid) +
@@ -124,7 +124,7 @@ void print_verify_json(std::ostream& out, const VerifyReport& report, std::strin
     return s;
   };
   std::string s = "{\"log\":";
-  core::lcm_json::append_string(s, log);
+  logger::lcm_json::append_string(s, log);
   s += ",\"keys\":" + std::to_string(keys) + ",\"channels\":[";
   for (std::size_t i = 0; i < report.channels.size(); ++i) {
     if (i) s += ',';

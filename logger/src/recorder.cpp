@@ -7,7 +7,7 @@
 
 #include <chrono>
 
-#include "ssm/core/lcm_json.hpp"
+#include "ssm/logger/lcm_json.hpp"
 #include "ssm/logger/lcm_types.hpp"
 
 namespace ssm::logger {
@@ -39,7 +39,7 @@ void Recorder::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& cha
   const auto* p = static_cast<const uint8_t*>(rbuf->data);
   // Recorded whatever it holds (a log keeps what was on the wire), but
   // counted, so that HEALTH shows a sender of malformed or foreign messages.
-  if (const auto fp = core::lcm_json::read_fingerprint(p, rbuf->data_size); !fp)
+  if (const auto fp = logger::lcm_json::read_fingerprint(p, rbuf->data_size); !fp)
     decode_errors_.fetch_add(1, std::memory_order_relaxed);
   else if (!builtin_types().find_by_fingerprint(*fp))
     unknown_type_.fetch_add(1, std::memory_order_relaxed);

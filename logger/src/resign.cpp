@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/lcm_json.hpp"
+#include "ssm/logger/lcm_json.hpp"
 #include "ssm/laser_scan_t.hpp"
 #include "ssm/occlusion_map_t.hpp"
 #include "ssm/robot_circles_t.hpp"
@@ -61,7 +61,7 @@ Resigner::Result Resigner::redo(const uint8_t* data, std::size_t size, const Rep
 
 Resigner::Result Resigner::resign(const uint8_t* data, std::size_t size, const ReplayTimeMap& map,
                                   core::TimeUs now_utime) {
-  const auto fp = core::lcm_json::read_fingerprint(data, size);
+  const auto fp = logger::lcm_json::read_fingerprint(data, size);
   if (!fp) return Result::kNotSigned;
   if (is<laser_scan_t>(*fp)) return redo<laser_scan_t>(data, size, map, now_utime);
   if (is<track_list_t>(*fp)) return redo<track_list_t>(data, size, map, now_utime);

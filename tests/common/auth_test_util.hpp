@@ -4,7 +4,7 @@
 // another and a test can derive a "wrong" key by changing one byte.
 #include <cstdint>
 
-#include "ssm/core/message_auth.hpp"
+#include "ssm/core/base/message_auth.hpp"
 
 namespace ssm::test {
 

@@ -26,7 +26,7 @@
 
 #include "ssm/common/clock.hpp"
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/key_file.hpp"
+#include "ssm/core/base/key_file.hpp"
 #include "ssm/laser_scan_t.hpp"
 #include "ssm/occlusion_map_t.hpp"
 #include "ssm/robot_circles_t.hpp"

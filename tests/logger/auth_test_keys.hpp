@@ -2,7 +2,7 @@
 // Recognisable HMAC keys for the logger's authentication tests (verify, resign).
 #include <cstdint>
 
-#include "ssm/core/message_auth.hpp"
+#include "ssm/core/base/message_auth.hpp"
 
 namespace ssm::testing {
 

@@ -10,7 +10,7 @@
 
 #include "key_gen.hpp"
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/key_file.hpp"
+#include "ssm/core/base/key_file.hpp"
 #include "ssm/logger/lcm_types.hpp"
 #include "ssm/logger/log_writer.hpp"
 #include "auth_test_keys.hpp"

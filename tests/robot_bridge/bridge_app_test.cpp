@@ -13,7 +13,7 @@
 #include "robot_bridge/lcm_convert.hpp"
 #include "ssm/common/command_codec.hpp"
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/robot_model.hpp"
+#include "ssm/core/cell/robot_model.hpp"
 #include "ssm/health_t.hpp"
 
 namespace ssm::robot_bridge {

@@ -1,12 +1,12 @@
 // Both ends of robot_bridge/PROTOCOL.md agree: what the simulated controller
-// (core/sim_controller_protocol.hpp) formats, the bridge (core/robot_line.hpp)
+// (core/devices/sim_controller_protocol.hpp) formats, the bridge (core/devices/robot_line.hpp)
 // parses to the same values, and the other way round.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "ssm/core/robot_line.hpp"
-#include "ssm/core/sim_controller_protocol.hpp"
+#include "ssm/core/devices/robot_line.hpp"
+#include "ssm/core/devices/sim_controller_protocol.hpp"
 
 namespace ssm {
 namespace {

@@ -14,7 +14,7 @@
 #include "ssm/common/auth_config.hpp"
 #include "ssm/common/clock.hpp"
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/cola_a.hpp"
+#include "ssm/core/devices/cola_a.hpp"
 #include "ssm/laser_scan_t.hpp"
 
 namespace ssm::scanner_driver {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "ssm/common/clock.hpp"
-#include "ssm/core/command_gate.hpp"
+#include "ssm/core/safety/command_gate.hpp"
 #include "ssm/health_t.hpp"
 #include "common/auth_test_util.hpp"
 #include "ssm/common/command_codec.hpp"
@@ -20,7 +20,7 @@
 #include "ssm_monitor/lcm_convert.hpp"
 #include "ssm_monitor/monitor_app.hpp"
 #include "monitor_messages.hpp"
-#include "../core/monitor_test_util.hpp"
+#include "../core/safety/monitor_test_util.hpp"
 
 namespace ssm::monitor {
 namespace {

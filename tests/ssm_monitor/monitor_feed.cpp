@@ -25,7 +25,7 @@
 #include <thread>
 
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/key_file.hpp"
+#include "ssm/core/base/key_file.hpp"
 #include "ssm/occlusion_map_t.hpp"
 #include "ssm/robot_circles_t.hpp"
 #include "ssm/ssm_command_t.hpp"

@@ -1,28 +1,62 @@
-# Tests of the tools (report, viewer, launcher) and test helper programs.
+# Tests of the tools, one folder per tool (tests/tools/<tool>/), built into one
+# binary where their headers allow (one link on a 2-core machine); ssm_calc's
+# tests run its binary and have their own. Test helper programs used by the launch tests live here too.
 include(GoogleTest)
 
 # health_beacon: a tiny process that publishes HEALTH, for the launch tests.
 add_executable(health_beacon health_beacon.cpp)
 target_link_libraries(health_beacon PRIVATE ssm_common ssm_warnings PkgConfig::LCM)
 
-set(tools_test_sources report_app_test.cpp)
-set(tools_test_libs ssm_report_lib)
-if(TARGET ssm_viewer_lib AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/viewer_render_test.cpp)
-  list(APPEND tools_test_sources viewer_render_test.cpp)
-  list(APPEND tools_test_libs ssm_viewer_lib)
-endif()
-if(TARGET ssm_launch_lib AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/launch_config_test.cpp)
-  list(APPEND tools_test_sources launch_config_test.cpp)
-  list(APPEND tools_test_libs ssm_launch_lib)
-endif()
+# <tool folder>:<library the tests link>: a tool's tests are built only when
+# the tool is (ssm_calibrate and ssm_viewer need PCL and OpenCV).
+set(tool_tests
+  ssm_report:ssm_report_lib ssm_viewer:ssm_viewer_lib ssm_keygen:ssm_keygen_lib
+  ssm_calibrate:ssm_calibrate_lib)
+set(tools_test_sources "")
+set(tools_test_libs "")
+set(skipped "")
+foreach(entry IN LISTS tool_tests)
+  string(REPLACE ":" ";" pair ${entry})
+  list(GET pair 0 tool)
+  list(GET pair 1 lib)
+  if(TARGET ${lib})
+    list(APPEND tools_test_libs ${lib})
+  else()
+    list(APPEND skipped ${tool})
+  endif()
+endforeach()
+foreach(entry IN LISTS tool_tests)
+  string(REPLACE ":" ";" pair ${entry})
+  list(GET pair 0 tool)
+  if(NOT tool IN_LIST skipped)
+    file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/*_test.cpp)
+    list(APPEND tools_test_sources ${srcs})
+  endif()
+endforeach()
+list(REMOVE_DUPLICATES tools_test_sources)
 add_executable(tools_tests ${tools_test_sources})
-target_link_libraries(tools_tests PRIVATE ${tools_test_libs} ssm_warnings GTest::gtest_main)
+target_link_libraries(tools_tests PRIVATE ${tools_test_libs} ssm_tracker_lib ssm_logger_apps ssm_test_util
+  ssm_warnings GTest::gtest_main)
 target_compile_definitions(tools_tests PRIVATE
   SSM_REPORT_BIN="$<TARGET_FILE:ssm_report>"
+  SSM_KEYGEN_BIN="$<TARGET_FILE:ssm_keygen>"
   SSM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(tools_tests ssm_report ssm_keygen)
 if(TARGET ssm_viewer)
   target_compile_definitions(tools_tests PRIVATE SSM_VIEWER_BIN="$<TARGET_FILE:ssm_viewer>")
   add_dependencies(tools_tests ssm_viewer)
 endif()
-add_dependencies(tools_tests ssm_report)
 gtest_discover_tests(tools_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# ssm_retrack and track_compare: their own binary (their headers share names
+# with ssm_report's, e.g. lcm_convert.hpp, so one include path cannot serve both).
+if(TARGET ssm_retrack_lib AND TARGET track_compare_lib)
+  file(GLOB retrack_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ssm_retrack/*_test.cpp)
+  add_executable(retrack_tests ${retrack_test_sources})
+  target_link_libraries(retrack_tests PRIVATE ssm_retrack_lib track_compare_lib ssm_tracker_lib ssm_test_util
+    ssm_warnings GTest::gtest_main)
+  target_compile_definitions(retrack_tests PRIVATE SSM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(retrack_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endif()
+
+add_subdirectory(ssm_calc)

@@ -1,20 +1,8 @@
-# Process-level tests of the tracker (memq:// LCM in-process) and its tools.
+# Process-level tests of the tracker (memq:// LCM in-process). The tracker's
+# tools (ssm_retrack, ssm_calibrate) have their tests under tests/tools/.
 include(GoogleTest)
 file(GLOB tracker_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-# Tests of optional tools only when the tool is built (calibration needs PCL).
-foreach(pair "calibrate_test.cpp;ssm_calibrate_lib" "retrack_test.cpp;ssm_retrack_lib" "retrack_output_test.cpp;ssm_retrack_lib" "retrack_test.cpp;track_compare_lib")
-  list(GET pair 0 file)
-  list(GET pair 1 lib)
-  if(NOT TARGET ${lib})
-    list(REMOVE_ITEM tracker_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/${file})
-  endif()
-endforeach()
 add_executable(tracker_tests ${tracker_test_sources})
 target_link_libraries(tracker_tests PRIVATE ssm_tracker_lib ssm_test_util ssm_warnings GTest::gtest_main)
-foreach(lib ssm_retrack_lib ssm_calibrate_lib track_compare_lib)
-  if(TARGET ${lib})
-    target_link_libraries(tracker_tests PRIVATE ${lib})
-  endif()
-endforeach()
 target_compile_definitions(tracker_tests PRIVATE SSM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(tracker_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

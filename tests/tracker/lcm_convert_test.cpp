@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "ssm/core/cell_config.hpp"
+#include "ssm/core/cell/cell_config.hpp"
 
 namespace ssm::tracker {
 namespace {

@@ -11,7 +11,7 @@
 #include "background_recording.hpp"
 #include "common/health_test_util.hpp"
 #include "implementations.hpp"
-#include "ssm/core/config.hpp"
+#include "ssm/core/base/config.hpp"
 #include "tracker_test_util.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "implementations.hpp"
-#include "ssm/core/config.hpp"
+#include "ssm/core/base/config.hpp"
 #include "tracker_test_util.hpp"
 
 namespace {

@@ -10,10 +10,10 @@
 #include <string>
 
 #include "lcm_convert.hpp"
-#include "ssm/core/background.hpp"
+#include "ssm/core/tracking/background.hpp"
 #include "ssm/common/auth_config.hpp"
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/scan_synth.hpp"
+#include "ssm/core/sim/scan_synth.hpp"
 #include "tracker_config.hpp"
 
 namespace ssm::test {

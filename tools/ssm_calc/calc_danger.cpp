@@ -5,8 +5,8 @@
 #include <ostream>
 #include <sstream>
 
-#include "ssm/core/danger_index.hpp"
-#include "ssm/core/impact_model.hpp"
+#include "ssm/core/safety/danger_index.hpp"
+#include "ssm/core/safety/impact_model.hpp"
 #include "tools/ssm_calc/calc.hpp"
 
 namespace ssm::calc {

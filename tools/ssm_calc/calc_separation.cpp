@@ -2,7 +2,7 @@
 #include <cstdio>
 #include <ostream>
 
-#include "ssm/core/separation.hpp"
+#include "ssm/core/safety/separation.hpp"
 #include "tools/ssm_calc/calc.hpp"
 
 namespace ssm::calc {

@@ -2,7 +2,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "ssm/core/timing_regression.hpp"
+#include "ssm/core/evaluation/timing_regression.hpp"
 #include "tools/ssm_calc/calc.hpp"
 
 namespace ssm::calc {

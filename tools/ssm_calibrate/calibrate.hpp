@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "ssm/core/background.hpp"
-#include "ssm/core/pcl/icp_registration.hpp"
-#include "ssm/core/registration.hpp"
+#include "ssm/core/tracking/background.hpp"
+#include "ssm/core/tracking/pcl/icp_registration.hpp"
+#include "ssm/core/tracking/registration.hpp"
 
 namespace ssm::tools {
 

@@ -6,7 +6,7 @@
 
 #include "calibrate.hpp"
 #include "ssm/common/process.hpp"
-#include "ssm/core/config.hpp"
+#include "ssm/core/base/config.hpp"
 
 int main(int argc, char** argv) {
   using namespace ssm;

@@ -10,7 +10,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "ssm/core/key_file.hpp"
+#include "ssm/core/base/key_file.hpp"
 
 namespace ssm::keygen {
 

@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "ssm/core/message_auth.hpp"
+#include "ssm/core/base/message_auth.hpp"
 
 namespace ssm::keygen {
 

@@ -2,7 +2,7 @@
 // The one place ssm_report converts LCM messages into core samples.
 #include <optional>
 
-#include "ssm/core/approach_events.hpp"
+#include "ssm/core/evaluation/approach_events.hpp"
 #include "ssm/ground_truth_t.hpp"
 #include "ssm/ssm_command_t.hpp"
 #include "ssm/ssm_status_t.hpp"

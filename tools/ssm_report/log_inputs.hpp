@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "ssm/core/approach_events.hpp"
+#include "ssm/core/evaluation/approach_events.hpp"
 
 namespace ssm::tools {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "log_inputs.hpp"
-#include "ssm/core/trial_metrics.hpp"
+#include "ssm/core/evaluation/trial_metrics.hpp"
 
 namespace ssm::tools {
 

@@ -8,7 +8,7 @@
 #include "implementations.hpp"
 #include "retrack.hpp"
 #include "ssm/common/process.hpp"
-#include "ssm/core/config.hpp"
+#include "ssm/core/base/config.hpp"
 
 int main(int argc, char** argv) {
   using namespace ssm;

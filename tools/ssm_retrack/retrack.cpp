@@ -12,8 +12,8 @@
 #include "lcm_convert.hpp"
 #include "scan_decode.hpp"
 #include "ssm/common/cpu_clock.hpp"
-#include "ssm/core/background.hpp"
-#include "ssm/core/config.hpp"
+#include "ssm/core/tracking/background.hpp"
+#include "ssm/core/base/config.hpp"
 #include "log_stream.hpp"
 #include "tracker_engine.hpp"
 

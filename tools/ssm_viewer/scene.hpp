@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "ssm/core/cell_config.hpp"
-#include "ssm/core/geometry.hpp"
-#include "ssm/core/time.hpp"
+#include "ssm/core/cell/cell_config.hpp"
+#include "ssm/core/base/geometry.hpp"
+#include "ssm/core/base/time.hpp"
 
 namespace ssm::tools {
 

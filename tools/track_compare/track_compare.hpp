@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "ssm/core/track_metrics.hpp"
+#include "ssm/core/evaluation/track_metrics.hpp"
 
 namespace ssm::tools {
 

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/config.hpp"
-#include "ssm/core/message_auth.hpp"
+#include "ssm/core/base/config.hpp"
+#include "ssm/core/base/message_auth.hpp"
 
 namespace ssm::common {
 

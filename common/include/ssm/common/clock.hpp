@@ -10,7 +10,7 @@
 #include <atomic>
 #include <chrono>
 
-#include "ssm/core/time.hpp"
+#include "ssm/core/base/time.hpp"
 
 namespace ssm::common {
 

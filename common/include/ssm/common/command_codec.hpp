@@ -4,7 +4,7 @@
 // authentication here: the message is signed and verified like every safety
 // message, over its LCM encoding (common/signed_channel.hpp: MessageSigner
 // fills the trailer and the tag, SignedInput checks them).
-#include "ssm/core/command_auth.hpp"
+#include "ssm/core/safety/command_auth.hpp"
 #include "ssm/ssm_command_t.hpp"
 
 namespace ssm::common {

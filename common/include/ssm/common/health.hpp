@@ -7,7 +7,7 @@
 #include <string>
 
 #include "ssm/common/clock.hpp"
-#include "ssm/core/time.hpp"
+#include "ssm/core/base/time.hpp"
 #include "ssm/health_t.hpp"
 
 namespace ssm::common {

@@ -3,7 +3,7 @@
 // Every signed type (laser_scan_t, track_list_t, occlusion_map_t,
 // robot_state_t, robot_circles_t, ssm_command_t) ends with the trailer
 // `sender, sender_seq, sent_utime, auth_tag[32]`; the tag is HMAC-SHA256 over
-// the message's LCM encoding with the tag zeroed (core/message_auth.hpp).
+// the message's LCM encoding with the tag zeroed (core/base/message_auth.hpp).
 //
 // - MessageSigner: fills the trailer, encodes once, signs the bytes in place
 //   and publishes them as they are (no second encoding).
@@ -25,9 +25,10 @@
 
 #include "ssm/common/clock.hpp"
 #include "ssm/common/health.hpp"
-#include "ssm/core/channel_auth.hpp"
-#include "ssm/core/clock_skew.hpp"
-#include "ssm/core/message_auth.hpp"
+#include "ssm/core/base/channel_auth.hpp"
+#include "ssm/core/base/clock_skew.hpp"
+#include "ssm/core/base/log_rate_limit.hpp"
+#include "ssm/core/base/message_auth.hpp"
 
 namespace ssm::common {
 
@@ -150,7 +151,7 @@ class SignedInput {
   std::string prefix_;
   core::ChannelVerifier verifier_;
   core::ClockSkewEstimator skew_;
-  std::optional<core::TimeUs> last_log_mono_;
+  core::LogRateLimit log_limit_;  // one "rogue" line a second for this channel
 };
 
 }  // namespace ssm::common

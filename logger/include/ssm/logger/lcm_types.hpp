@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ssm/core/lcm_schema.hpp"
+#include "ssm/logger/lcm_schema.hpp"
 
 namespace ssm::logger {
 
@@ -18,13 +18,13 @@ struct LcmSource {
 const std::vector<LcmSource>& embedded_lcm_sources();
 
 // The embedded types, finalized. Built once.
-const core::lcm_schema::Registry& builtin_types();
+const logger::lcm_schema::Registry& builtin_types();
 
 // Embedded types plus every .lcm in `extra` (files, or directories read
-// non-recursively). Throws core::lcm_schema::ParseError.
-core::lcm_schema::Registry load_types(const std::vector<std::filesystem::path>& extra);
+// non-recursively). Throws logger::lcm_schema::ParseError.
+logger::lcm_schema::Registry load_types(const std::vector<std::filesystem::path>& extra);
 
 // "ssm.laser_scan_t", or empty when the fingerprint is unknown (or shared).
-std::string type_name(const core::lcm_schema::Registry& types, const uint8_t* data, std::size_t size);
+std::string type_name(const logger::lcm_schema::Registry& types, const uint8_t* data, std::size_t size);
 
 }  // namespace ssm::logger

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "ssm/core/lcm_schema.hpp"
+#include "ssm/logger/lcm_schema.hpp"
 #include "ssm/logger/channel_filter.hpp"
 #include "ssm/logger/log_reader.hpp"
 
@@ -32,7 +32,7 @@ struct LogInfo {
   std::vector<ChannelInfo> channels;  // sorted by name
 };
 
-LogInfo log_info(const LogReader& reader, const core::lcm_schema::Registry& types);
+LogInfo log_info(const LogReader& reader, const logger::lcm_schema::Registry& types);
 void print_info(std::ostream& out, const LogInfo& info);
 
 // One JSON object (no newline):
@@ -41,12 +41,12 @@ void print_info(std::ostream& out, const LogInfo& info);
 //   {"channel":C,"utime":T,"type":null,"size":N,"fingerprint":"0x..."}
 // A known fingerprint whose payload does not decode gives the second form
 // with the "type" and an "error" member. `ok` is set false in both cases.
-std::string dump_event_json(const core::lcm_schema::Registry& types, const EventView& ev, bool* ok = nullptr);
+std::string dump_event_json(const logger::lcm_schema::Registry& types, const EventView& ev, bool* ok = nullptr);
 
 struct DumpStats {
   uint64_t events = 0, unknown = 0, errors = 0;
 };
-DumpStats dump_log(std::ostream& out, const LogReader& reader, const core::lcm_schema::Registry& types,
+DumpStats dump_log(std::ostream& out, const LogReader& reader, const logger::lcm_schema::Registry& types,
                    const ChannelFilter& filter, double start_s = 0.0,
                    double end_s = std::numeric_limits<double>::infinity());
 

@@ -15,8 +15,8 @@
 #include <string_view>
 #include <vector>
 
-#include "ssm/core/lcm_schema.hpp"
-#include "ssm/core/message_auth.hpp"
+#include "ssm/logger/lcm_schema.hpp"
+#include "ssm/core/base/message_auth.hpp"
 #include "ssm/logger/log_reader.hpp"
 
 namespace ssm::logger {
@@ -48,7 +48,7 @@ struct VerifyReport {
   ChannelAuthCounts total;                  // channel "total"
 };
 
-VerifyReport verify_log(const LogReader& reader, const core::lcm_schema::Registry& types,
+VerifyReport verify_log(const LogReader& reader, const logger::lcm_schema::Registry& types,
                         std::span<const core::AuthKey> keys);
 
 // A table, one row per channel and a total row.

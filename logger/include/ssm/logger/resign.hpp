@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "ssm/core/message_auth.hpp"
-#include "ssm/core/time.hpp"
+#include "ssm/core/base/message_auth.hpp"
+#include "ssm/core/base/time.hpp"
 
 namespace ssm::logger {
 

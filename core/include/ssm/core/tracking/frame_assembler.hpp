@@ -1,0 +1,58 @@
+#pragma once
+// Assembles frames across scanners by time. A frame holds at most one scan
+// per scanner and is released as soon as every scanner that is not silent has
+// delivered one, when a scanner delivers a second scan before the others, or
+// when max_wait has passed since its first scan arrived. A scanner is silent
+// when nothing arrived from it for silent_timeout. Arrival times (not the
+// measurement stamps, which lag by the scanner latency) drive the waiting;
+// offline re-tracking passes the log's receive times, so it is deterministic.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ssm/core/cell/scan.hpp"
+
+namespace ssm::core::inline tracking {
+
+struct AssemblerParams {
+  double max_wait_s = 0.03;
+  double silent_timeout_s = 0.2;
+};
+
+struct Frame {
+  std::vector<std::optional<Scan>> scans;   // by scanner index
+  TimeUs stamp_us = 0;                      // newest scan stamp in the frame
+  int count() const;
+};
+
+enum class AddResult { accepted, duplicate, out_of_order, unknown_scanner };
+const char* to_string(AddResult r);
+
+class FrameAssembler {
+ public:
+  FrameAssembler(std::vector<std::string> scanner_ids, const AssemblerParams& params);
+
+  // Adds a checked scan; frames that become complete are appended to `ready`.
+  AddResult add(Scan scan, TimeUs arrival_us, std::vector<Frame>& ready);
+  // Releases a waiting frame whose wait has expired.
+  void poll(TimeUs now_us, std::vector<Frame>& ready);
+
+  int index_of(const std::string& id) const;
+  const std::vector<std::string>& ids() const { return ids_; }
+  bool silent(int scanner, TimeUs now_us) const;
+  // Seconds since the last scan arrived from that scanner (infinity if never).
+  double age_s(int scanner, TimeUs now_us) const;
+
+ private:
+  void release(std::vector<Frame>& ready);
+  std::vector<std::string> ids_;
+  AssemblerParams params_;
+  std::vector<std::optional<Scan>> pending_;
+  std::vector<TimeUs> last_stamp_, last_arrival_;
+  std::vector<bool> seen_;
+  TimeUs first_pending_arrival_ = 0;
+  TimeUs first_arrival_ = 0;
+  bool started_ = false;
+};
+
+}  // namespace ssm::core::tracking

@@ -1,0 +1,41 @@
+#pragma once
+// Clusters -> legs -> humans. A leg is a cluster of plausible size; the same
+// leg seen by two scanners is merged; two legs within the maximum leg
+// separation form one human (closest pairs first), a lone leg is a human
+// whose other leg is hidden.
+#include <vector>
+
+#include "ssm/core/tracking/clustering.hpp"
+#include "ssm/core/base/geometry.hpp"
+
+namespace ssm::core::inline tracking {
+
+struct LegParams {
+  int min_points = 3;
+  double min_width_m = 0.0;     // extent of the cluster's echoes
+  double max_width_m = 0.40;    // two legs side by side still pass
+  double merge_distance_m = 0.12;   // same leg seen by two scanners
+  double max_leg_separation_m = 0.6;
+  double leg_radius_m = 0.06;
+  double min_radius_m = 0.2;    // smallest body circle published
+};
+
+struct Leg {
+  Point2 centre;
+  double width_m = 0.0;
+  int points = 0;
+};
+
+struct Human {
+  Point2 centre;
+  double radius_m = 0.0;   // circle enclosing the legs
+  int leg_count = 0;
+};
+
+std::vector<Leg> clusters_to_legs(const ForegroundFrame& frame, const Clusters& clusters,
+                                  const LegParams& params);
+// Merges legs closer than merge_distance_m (averaging, weighted by points).
+void merge_duplicate_legs(std::vector<Leg>& legs, double merge_distance_m);
+std::vector<Human> group_legs(const std::vector<Leg>& legs, const LegParams& params);
+
+}  // namespace ssm::core::tracking

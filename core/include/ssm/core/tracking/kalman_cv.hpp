@@ -1,0 +1,43 @@
+#pragma once
+// Constant-velocity Kalman filter on the state (x, y, vx, vy) in the robot
+// frame. Process noise: piecewise-constant white acceleration with variance
+// accel_var (m^2/s^4) per axis; measurement: position with variance meas_var.
+#include <Eigen/Core>
+
+#include "ssm/core/base/geometry.hpp"
+
+namespace ssm::core::inline tracking {
+
+using State4 = Eigen::Matrix<double, 4, 1>;
+using Cov4 = Eigen::Matrix<double, 4, 4>;
+using Meas2 = Eigen::Matrix<double, 2, 1>;
+using Cov2 = Eigen::Matrix<double, 2, 2>;
+static_assert(State4::RowsAtCompileTime == 4 && Cov4::ColsAtCompileTime == 4);
+
+struct KalmanTuning {
+  double accel_var_m2_s4 = 4.0;   // (2 m/s^2)^2
+  double meas_var_m2 = 0.0025;    // (5 cm)^2
+  double init_vel_var_m2_s2 = 1.0;
+};
+
+class KalmanCv {
+ public:
+  KalmanCv() = default;
+  KalmanCv(Point2 first, const KalmanTuning& tuning);
+
+  void predict(double dt_s, const KalmanTuning& tuning);
+  void update(Point2 z, const KalmanTuning& tuning);
+  // Squared Mahalanobis distance of z from the predicted measurement.
+  double mahalanobis2(Point2 z, const KalmanTuning& tuning) const;
+
+  const State4& x() const { return x_; }
+  const Cov4& P() const { return P_; }
+  Point2 position() const { return {x_(0), x_(1)}; }
+  Velocity2 velocity() const { return {x_(2), x_(3)}; }
+
+ private:
+  State4 x_ = State4::Zero();
+  Cov4 P_ = Cov4::Identity();
+};
+
+}  // namespace ssm::core::tracking

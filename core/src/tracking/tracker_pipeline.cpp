@@ -1,0 +1,64 @@
+#include "ssm/core/tracking/tracker_pipeline.hpp"
+
+#include "ssm/core/base/config.hpp"
+
+namespace ssm::core::inline tracking {
+
+TrackerPipeline::TrackerPipeline(const CellConfig& cell, const Background& background,
+                                 const PipelineParams& params, std::unique_ptr<Clusterer> clusterer)
+    : cell_(cell), params_(params), clusterer_(std::move(clusterer)), tracks_(params.tracks) {
+  config::Errors errors;
+  for (const auto& m : background_mismatches(background, cell)) errors.add("background", m);
+  if (!errors.empty()) throw config::ConfigError("background", std::move(errors));
+  std::vector<ScannerView> views;
+  for (const auto& s : cell_.scanners) {
+    background_.scanners.push_back(*background.find(s.id));
+    projectors_.emplace_back(s);
+  }
+  background_.frames = background.frames;
+  for (std::size_t i = 0; i < projectors_.size(); ++i)
+    views.push_back({&projectors_[i], &background_.scanners[i].ranges_m});
+  static_occlusion_ = occluded_regions(views, cell_.protected_area, params_.occlusion);
+}
+
+const FrameOutput& TrackerPipeline::process(const Frame& frame) {
+  process_tracks(frame);
+  return process_occlusion(frame);
+}
+
+const FrameOutput& TrackerPipeline::process_tracks(const Frame& frame) {
+  out_.stamp_us = frame.stamp_us;
+  fg_.clear();
+  const std::size_t n = std::min(frame.scans.size(), projectors_.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!frame.scans[i]) continue;
+    extract_foreground(projectors_[i], background_.scanners[i], frame.scans[i]->ranges_m,
+                       params_.background_tolerance_m, params_.legs.leg_radius_m,
+                       static_cast<int>(i), fg_);
+  }
+  out_.foreground_points = static_cast<int>(fg_.points.size());
+  clusterer_->cluster(fg_, clusters_);
+  out_.legs = clusters_to_legs(fg_, clusters_, params_.legs);
+  merge_duplicate_legs(out_.legs, params_.legs.merge_distance_m);
+  out_.humans = group_legs(out_.legs, params_.legs);
+  tracks_.update(out_.humans, frame.stamp_us);
+  out_.occlusion_updated = false;
+  return out_;
+}
+
+const FrameOutput& TrackerPipeline::process_occlusion(const Frame& frame) {
+  const std::size_t n = std::min(frame.scans.size(), projectors_.size());
+  if (params_.occlusion_every_n_frames > 0 && frames_ % params_.occlusion_every_n_frames == 0) {
+    std::vector<ScannerView> now, bg;
+    for (std::size_t i = 0; i < n; ++i) {
+      bg.push_back({&projectors_[i], &background_.scanners[i].ranges_m});
+      if (frame.scans[i]) now.push_back({&projectors_[i], &frame.scans[i]->ranges_m});
+    }
+    out_.dynamic_occlusion = occluded_regions(now, cell_.protected_area, params_.occlusion, &bg);
+    out_.occlusion_updated = true;
+  }
+  ++frames_;
+  return out_;
+}
+
+}  // namespace ssm::core::tracking
