@@ -8,7 +8,7 @@ import re
 import shlex
 
 from . import PROJECT_ROOT
-from .config_process import parse_process
+from .config_process import env_map, parse_process
 
 TOP_KEYS = {"name", "root", "bin_dir", "run_dir", "lcm_url", "env", "hosts", "processes", "robot_stop"}
 HOST_KEYS = ("root", "bin_dir", "run_dir", "env")
@@ -111,7 +111,7 @@ def load_config(path, variables):
     cfg["root"] = os.path.abspath(S(doc.get("root", PROJECT_ROOT), "root"))
     cfg["bin_dir"] = S(doc.get("bin_dir", os.path.join(cfg["root"], "build", "bin")), "bin_dir")
     cfg["run_dir"] = S(doc.get("run_dir", f"/tmp/ssm_launch/{cfg['name']}"), "run_dir")
-    cfg["env"] = {str(k): str(S(v, f"env.{k}")) for k, v in (doc.get("env") or {}).items()}
+    cfg["env"] = env_map(doc.get("env"), "env", S, problems)
     if "lcm_url" in doc:
         cfg["env"]["LCM_DEFAULT_URL"] = S(str(doc["lcm_url"]), "lcm_url")
     cfg["hosts"] = parse_hosts(doc.get("hosts") or {"local": "local"}, S, problems)
@@ -131,8 +131,10 @@ def load_config(path, variables):
     rs = doc.get("robot_stop")
     if rs is not None and not isinstance(rs, (list, str)):
         problems.append("robot_stop: a command (list or string) that stops the robot")
-    cfg["robot_stop"] = (shlex.split(rs) if isinstance(rs, str) else [str(S(str(a), "robot_stop")) for a in rs]) \
-        if rs is not None else None
+        rs = None
+    if isinstance(rs, str):
+        rs = shlex.split(rs)
+    cfg["robot_stop"] = [str(S(str(a), "robot_stop")) for a in rs] if rs is not None else None
     if problems:
         raise ConfigError(f"{path}: invalid launch configuration:\n  " + "\n  ".join(problems))
     return cfg

@@ -38,6 +38,16 @@ def parse_cpus(value, where, problems):
     return sorted(cpus)
 
 
+def env_map(env, where, S, problems):
+    """An env: map -> {name: substituted value}; anything else is a problem."""
+    if env is None:
+        return {}
+    if not isinstance(env, dict):
+        problems.append(f"{where}: must be a map of NAME: value")
+        return {}
+    return {str(k): str(S(str(v), f"{where}.{k}")) for k, v in env.items()}
+
+
 def parse_wait(item, where, problems):
     """One wait_for entry -> {kind, timeout_s, ...}, or None (problem recorded)."""
     if not isinstance(item, dict):
@@ -51,7 +61,12 @@ def parse_wait(item, where, problems):
     for k in w:
         if k not in WAIT_KEYS:
             problems.append(f"{where}.{k}: unknown key")
-    out = {"kind": kinds[0], "timeout_s": float(w.get("timeout_s", 20.0))}
+    try:
+        timeout_s = float(w.get("timeout_s", 20.0))
+    except (TypeError, ValueError):
+        problems.append(f"{where}.timeout_s: not a number")
+        return None
+    out = {"kind": kinds[0], "timeout_s": timeout_s}
     if kinds[0] == "health":
         out["health"] = str(w["health"])
         if "instance" in w:
@@ -142,7 +157,7 @@ def parse_process(i, p, hosts, names, S, problems):
     return {
         "name": name, "host": host, "command": cmd,
         "args": [str(S(str(a), f"{where}.args")) for a in args],
-        "env": {str(k): str(S(str(v), f"{where}.env.{k}")) for k, v in (p.get("env") or {}).items()},
+        "env": env_map(p.get("env"), f"{where}.env", S, problems),
         "respawn": respawn, "respawn_delay_s": numbers["respawn_delay_s"],
         "max_respawns": int(numbers["max_respawns"]), "wait_for": waits,
         "stop_signal": stop_signal, "stop_timeout_s": numbers["stop_timeout_s"],

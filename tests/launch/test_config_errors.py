@@ -181,6 +181,27 @@ class WaitFor(TempDirTest):
                           "processes.p.wait_for[5].tcp: 'nohost' is not HOST:PORT",
                           "processes.p.wait_for[6].tcp: 'h:port' is not HOST:PORT"])
 
+    def test_timeout_not_a_number(self):
+        self.assertEqual(self.waits("[{delay_s: 1, timeout_s: soon}]"),
+                         ["processes.p.wait_for[0].timeout_s: not a number"])
+
+
+class Env(TempDirTest):
+    def test_env_not_a_map(self):
+        self.assertEqual(self.problems("env: [A=1]\n" + one("env: 'B=2'")),
+                         ["env: must be a map of NAME: value",
+                          "processes.p.env: must be a map of NAME: value"])
+
+
+class RobotStopString(TempDirTest):
+    def test_scalar_is_refused_not_a_crash(self):
+        self.assertEqual(self.problems("robot_stop: 5\n" + one("")),
+                         ["robot_stop: a command (list or string) that stops the robot"])
+
+    def test_string_gets_variables_substituted(self):
+        self.assertEqual(self.problems("robot_stop: 'stop ${NOPE}'\n" + one("")),
+                         ["robot_stop: unknown variable ${NOPE} (give --set NOPE=...)"])
+
 
 class EveryProblemAtOnce(TempDirTest):
     """One file with many problems: all are listed, in file order."""
