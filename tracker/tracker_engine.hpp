@@ -8,24 +8,21 @@
 // tracker passes the monotonic clock); the stamps of the messages are the
 // scans' utimes, and a FAULT list without a frame is stamped with now_utime.
 //
-// Status of a TRACKS message: OK when every scanner of the cell contributed;
-// DEGRADED when some did not (the text names each and why: silent for how
-// long, last scan rejected and why, or just missing from this frame); FAULT,
-// without tracks, while no scanner delivers usable scans (published every
-// fault_period_s so that consumers see it rather than mere silence), and
-// while an input fault is set (a rogue scan channel, a scanner clock too far
-// ahead: set_input_fault): then every list is FAULT with that text, and FAULT
-// lists keep coming every fault_period_s even when no frame does.
+// The status of each TRACKS list (OK / DEGRADED / FAULT, its text, FAULT
+// lists without frames) and of HEALTH is core::TrackerStatusPolicy's
+// (core/tracking/tracker_status.hpp); the engine tells it what happened.
 #include <functional>
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "ssm/core/base/log_rate_limit.hpp"
 #include "ssm/core/tracking/frame_assembler.hpp"
 #include "ssm/core/tracking/tracker_pipeline.hpp"
-#include "ssm/health_t.hpp"
+#include "ssm/core/tracking/tracker_status.hpp"
 #include "ssm/laser_scan_t.hpp"
 #include "ssm/occlusion_map_t.hpp"
 #include "ssm/track_list_t.hpp"
@@ -54,7 +51,8 @@ class TrackerEngine {
   // scan_utimes keep the utime as the driver stamped it (to find the scan in a log).
   void on_scan(const ssm::laser_scan_t& msg, const std::string& channel, core::TimeUs arrival_us,
                EngineOutput& out, std::optional<core::TimeUs> local_utime = std::nullopt);
-  // A message on a scan channel that did not decode.
+  // A message on a scan channel that did not decode (logged at most once a
+  // second of the engine's time: its latest arrival or poll).
   void on_decode_error(const std::string& channel);
   // Time passes: releases frames whose wait expired, reports FAULT when silent
   // or while an input fault is set. `now_us` is on the arrivals' timeline,
@@ -63,8 +61,8 @@ class TrackerEngine {
   // One timeline for both (offline re-tracking, where both are the log's receive times).
   void poll(core::TimeUs now_us, EngineOutput& out) { poll(now_us, now_us, out); }
   // While set, TRACKS are FAULT with this text (the input that cannot be trusted and why).
-  void set_input_fault(std::optional<std::string> text) { input_fault_ = std::move(text); }
-  const std::optional<std::string>& input_fault() const { return input_fault_; }
+  void set_input_fault(std::optional<std::string> text) { status_.set_input_fault(std::move(text)); }
+  const std::optional<std::string>& input_fault() const { return status_.input_fault(); }
 
   std::string name() const { return pipeline_.name(); }
   const std::vector<std::string>& scanner_ids() const { return assembler_.ids(); }
@@ -92,7 +90,8 @@ class TrackerEngine {
  private:
   void process(const core::Frame& frame, core::TimeUs now_us, EngineOutput& out);
   void publish_tracks(ssm::track_list_t&& m, EngineOutput& out);
-  std::string missing_text(int i, core::TimeUs now_us) const;
+  // Each scanner as the assembler sees it at now_us (in_frame: in `frame`).
+  std::span<const core::ScannerLiveness> views(core::TimeUs now_us, const core::Frame* frame = nullptr) const;
   void count(const std::string& name, double n = 1.0) { counters_[name] += n; }
 
   TrackerConfig cfg_;
@@ -100,21 +99,16 @@ class TrackerEngine {
   core::FrameAssembler assembler_;
   std::vector<core::Frame> ready_;
   std::map<std::string, double> counters_;
-  std::vector<std::string> last_reject_;        // per scanner, empty when the last scan was fine
-  std::vector<core::TimeUs> last_reject_us_;
-  core::TimeUs last_usable_us_ = 0;             // arrival of the last accepted scan
-  core::TimeUs first_poll_us_ = 0;
-  core::TimeUs last_fault_us_ = 0;
-  core::TimeUs last_list_us_ = 0;               // when the last TRACKS list was published (0: none)
-  std::optional<std::string> input_fault_;
+  core::TrackerStatusPolicy status_;
+  mutable std::vector<core::ScannerLiveness> views_;
+  core::LogRateLimit log_limit_;                // rejected scans per scanner, decode errors
+  core::TimeUs now_us_ = 0;                     // the latest arrival or poll
   core::TimeUs last_frame_stamp_us_ = 0;
   int seq_ = 0;
   std::function<void(ssm::track_list_t&)> tracks_sink_;
   double last_processing_us_ = 0.0;
   double last_occlusion_us_ = 0.0;
-  bool degraded_ = false;
   bool measure_processing_time_ = true;
-  std::string degraded_text_;
 };
 
 }  // namespace ssm::tracker

@@ -8,6 +8,7 @@
 
 #include "implementations.hpp"
 #include "ssm/core/base/config.hpp"
+#include "ssm/health_t.hpp"
 #include "tracker_test_util.hpp"
 
 namespace {
