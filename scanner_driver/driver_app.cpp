@@ -1,29 +1,49 @@
 #include "driver_app.hpp"
 
+#include <poll.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
 
 #include "lcm_convert.hpp"
-#include "ssm/core/devices/cola_a.hpp"
 
 namespace ssm::scanner_driver {
 
-namespace cola = core::cola;
+using Session = core::ScannerSession;
+
+namespace {
+
+// A read takes at most this much (a 1081-beam telegram is ~10 KiB).
+constexpr std::size_t kMaxReadBytes = 1u << 20;
+
+core::ScannerSessionConfig session_config(const DriverOptions& o) {
+  core::ScannerSessionConfig c;
+  c.endpoint = o.host + ":" + std::to_string(o.port);
+  c.backoff_initial_us = core::s_to_us(o.backoff_initial_s);
+  c.backoff_max_us = core::s_to_us(o.backoff_max_s);
+  c.stream_timeout_us = core::s_to_us(o.stream_timeout_s);
+  c.max_drift_ppm = o.max_drift_ppm;
+  return c;
+}
+
+template <typename... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+
+}  // namespace
 
 DriverApp::DriverApp(lcm::LCM& lcm, const common::Clock& clock, DriverOptions options)
     : lcm_(lcm),
       clock_(clock),
       opt_(std::move(options)),
+      where_(opt_.host + ":" + std::to_string(opt_.port)),
       scan_channel_(opt_.scan_channel()),
-      offset_(opt_.max_drift_ppm),
-      backoff_(core::s_to_us(opt_.backoff_initial_s), core::s_to_us(opt_.backoff_max_s)),
+      session_(session_config(opt_), clock.now_mono()),
       health_(lcm, "scanner_driver", opt_.id, opt_.health_rate_hz),
       // A restarted driver continues above its old sequence numbers: it starts at its start-up time in us.
       signer_(opt_.sender_name(), opt_.key, clock.now_utime()) {
-  disconnected_since_mono_ = clock_.now_mono();
   for (const char* name : {"scans_published", "malformed_telegrams", "reconnects", "connect_failures",
                            "disconnects", "seq_gaps", "scan_gaps"})
     health_.count(name, 0.0);
@@ -31,164 +51,148 @@ DriverApp::DriverApp(lcm::LCM& lcm, const common::Clock& clock, DriverOptions op
 }
 
 void DriverApp::run_once() {
-  const core::TimeUs now_mono = clock_.now_mono();
-  if (!client_.open()) {
-    if (now_mono >= next_attempt_mono_) {
-      try_connect(now_mono);
-    } else {
-      // Sleep until the next attempt (or poll_ms), publishing HEALTH meanwhile.
-      const auto wait_ms = std::clamp<core::DurationUs>((next_attempt_mono_ - now_mono) / 1000, 1, opt_.poll_ms);
-      ::usleep(static_cast<useconds_t>(wait_ms * 1000));
-    }
-  } else {
-    const auto bytes = client_.read(opt_.poll_ms);
-    const core::TimeUs arrival_utime = clock_.now_utime();
-    const core::TimeUs arrival_mono = clock_.now_mono();
-    if (!bytes) {
-      lose_connection(arrival_mono, client_.error());
-    } else if (!bytes->empty()) {
-      last_bytes_mono_ = arrival_mono;
-      handle_bytes(*bytes, arrival_utime, arrival_mono);
-    } else if (core::us_to_s(arrival_mono - last_bytes_mono_) > opt_.stream_timeout_s) {
-      lose_connection(arrival_mono, "no data for " + std::to_string(opt_.stream_timeout_s) + " s");
-    }
-  }
+  core::TimeUs now_mono = clock_.now_mono();
+  // An attempt that is due starts now, so that this turn's poll waits for it.
+  if (session_.state() == Session::State::kWaiting) carry_out(session_.tick(now_mono), now_mono);
+  service_io(wait_for_io(now_mono));
+  // After the reads: the stream is silent only if this turn brought nothing either.
+  now_mono = clock_.now_mono();
+  carry_out(session_.tick(now_mono), now_mono);
   update_health(clock_.now_mono());
 }
 
-void DriverApp::try_connect(core::TimeUs now_mono) {
-  if (!client_.connect(opt_.host, opt_.port, opt_.connect_timeout_ms) ||
-      !client_.send_all(cola::frame("sEN LMDscandata 1"), opt_.connect_timeout_ms)) {
-    health_.count("connect_failures");
-    const core::TimeUs next = backoff_.failed(clock_.now_mono());
-    if (client_.error() != last_error_ || backoff_.failures() == 1)
-      spdlog::warn("{}:{}: {} (retry in {:.1f} s)", opt_.host, opt_.port, client_.error(), core::us_to_s(next - now_mono));
-    last_error_ = client_.error();
-    next_attempt_mono_ = next;
-    client_.close();
+void DriverApp::carry_out(const Session::Actions& actions, core::TimeUs now_mono) {
+  for (const auto& action : actions) {
+    std::visit(Overloaded{
+                   [&](const Session::Connect&) { start_connect(now_mono); },
+                   [&](const Session::Send& s) { send(s.bytes, now_mono); },
+                   [&](const Session::Disconnect&) {
+                     conn_.close();
+                     update_health(now_mono);
+                     health_.publish(clock_.now_utime(), now_mono);  // the gap shows at once, not at the next tick
+                   },
+                   [&](const Session::PublishScan& p) { publish_scan(p.scan); },
+                   [&](const Session::Log& l) { log(l, now_mono); },
+               },
+               action);
+  }
+}
+
+void DriverApp::start_connect(core::TimeUs now_mono) {
+  const common::TcpStatus st =
+      conn_.connect(opt_.host, opt_.port, now_mono, core::DurationUs{opt_.connect_timeout_ms} * 1000);
+  if (st.ok()) carry_out(session_.on_connected(now_mono), now_mono);
+  else if (st.closed()) carry_out(session_.on_disconnected(st.error, now_mono), now_mono);
+  // kPending: this turn's poll waits for the handshake, service_io finishes it.
+}
+
+void DriverApp::send(const std::string& bytes, core::TimeUs now_mono) {
+  const common::TcpStatus st = conn_.send(bytes);
+  // A request never fills the queue; a failure means the connection is gone.
+  if (!st.ok()) carry_out(session_.on_disconnected(st.error, now_mono), now_mono);
+}
+
+short DriverApp::wait_for_io(core::TimeUs now_mono) {
+  if (conn_.is_open()) {
+    pollfd p{conn_.fd(), conn_.poll_events(), 0};
+    return ::poll(&p, 1, opt_.poll_ms) > 0 ? p.revents : 0;
+  }
+  // Waiting: sleep until the next attempt (or poll_ms), publishing HEALTH meanwhile.
+  const core::DurationUs until_us = session_.next_attempt_mono_us() - now_mono;
+  if (until_us > 0) {
+    const auto wait_ms = std::clamp<core::DurationUs>(until_us / 1000, 1, opt_.poll_ms);
+    ::usleep(static_cast<useconds_t>(wait_ms * 1000));
+  }
+  return 0;
+}
+
+void DriverApp::service_io(short revents) {
+  if (conn_.state() == common::TcpConnection::State::kConnecting) {
+    const core::TimeUs now_mono = clock_.now_mono();
+    const common::TcpStatus st = conn_.update_connect(now_mono);
+    if (st.ok()) carry_out(session_.on_connected(now_mono), now_mono);
+    else if (st.closed()) carry_out(session_.on_disconnected(st.error, now_mono), now_mono);
     return;
   }
-  const core::TimeUs t = clock_.now_mono();
-  if (ever_connected_) {
-    ++reconnects_;
-    health_.count("reconnects");
-  }
-  spdlog::info("{}:{}: connected, streaming LMDscandata to {}{}", opt_.host, opt_.port, scan_channel_,
-               ever_connected_ ? fmt::format(" (after {:.2f} s down)", core::us_to_s(t - disconnected_since_mono_)) : "");
-  ever_connected_ = true;
-  last_error_.clear();
-  last_bytes_mono_ = t;
-  // A new session may be a restarted device: its clock and byte stream start over.
-  stream_.reset();
-  unwrap_.reset();
-  offset_ = core::ClockOffsetEstimator(opt_.max_drift_ppm);
-  have_seq_ = false;
+  if (!conn_.connected()) return;
+  common::TcpStatus st;
+  if (revents & POLLOUT) st = conn_.flush();
+  read_buf_.clear();
+  if (st.ok() && (revents & (POLLIN | POLLHUP | POLLERR))) st = conn_.read_available(read_buf_, kMaxReadBytes);
+  const core::TimeUs arrival_utime = clock_.now_utime();
+  const core::TimeUs arrival_mono = clock_.now_mono();
+  // Bytes read before a close still count.
+  if (!read_buf_.empty()) carry_out(session_.on_bytes(read_buf_, arrival_mono, arrival_utime), arrival_mono);
+  if (st.closed()) carry_out(session_.on_disconnected(st.error, arrival_mono), arrival_mono);
 }
 
-void DriverApp::lose_connection(core::TimeUs now_mono, const std::string& why) {
-  spdlog::warn("{}:{}: connection lost: {}", opt_.host, opt_.port, why);
-  client_.close();
-  health_.count("disconnects");
-  last_error_ = why;
-  disconnected_since_mono_ = now_mono;
-  // The first retry comes quickly (a restarted device); repeated failures back off.
-  backoff_.succeeded();
-  next_attempt_mono_ = backoff_.failed(now_mono);
-  update_health(now_mono);
-  health_.publish(clock_.now_utime(), now_mono);  // the gap shows at once, not at the next tick
-}
-
-void DriverApp::handle_bytes(const std::string& bytes, core::TimeUs arrival_utime, core::TimeUs arrival_mono) {
-  stream_.feed(bytes);
-  while (auto ev = stream_.next()) {
-    if (auto* scan = std::get_if<cola::DecodedScan>(&*ev)) {
-      publish_scan(*scan, arrival_utime, arrival_mono);
-    } else if (auto* err = std::get_if<cola::ParseError>(&*ev)) {
-      const auto n = stream_.counters().malformed;
-      if (n <= 10 || n % 100 == 0) spdlog::warn("{}:{}: malformed telegram #{} skipped: {}", opt_.host, opt_.port, n, err->what);
-    } else if (auto* other = std::get_if<cola::OtherTelegram>(&*ev)) {
-      if (other->text.rfind("sFA", 0) == 0)
-        spdlog::warn("{}:{}: device error answer '{}'", opt_.host, opt_.port, other->text.substr(0, 60));
-      else
-        spdlog::debug("{}:{}: '{}'", opt_.host, opt_.port, other->text.substr(0, 60));
-    }
-  }
-}
-
-void DriverApp::publish_scan(const cola::DecodedScan& scan, core::TimeUs arrival_utime, core::TimeUs arrival_mono) {
-  // Device times are 32-bit; the scan time is unwrapped, the transmission time
-  // follows it modulo 2^32. The offset is estimated from the transmission time
-  // (closest to the arrival), then applied to the measurement time.
-  const auto raw_scan = static_cast<std::uint32_t>(scan.device_scan_us);
-  const core::TimeUs device_scan_us = unwrap_.unwrap(raw_scan);
-  const core::TimeUs device_tx_us = core::DeviceClockUnwrapper::later(
-      device_scan_us, raw_scan, static_cast<std::uint32_t>(scan.device_transmission_us));
-  // Mapped onto the host's monotonic clock (so that a wall-clock step never
-  // disturbs the drift-tracking estimate), then onto the epoch clock as it
-  // reads now: utime is compared with other hosts' stamps (docs/time.md).
-  offset_.update(device_tx_us, arrival_mono);
-  epoch_minus_mono_us_ = arrival_utime - arrival_mono;
-  const ScanStamp stamp{offset_.to_host(device_scan_us) + epoch_minus_mono_us_, device_scan_us};
-
-  if (scan.scan_time_s > 0.0) period_s_ = scan.scan_time_s;
-  if (have_seq_ && scan.scan_counter != last_seq_ + 1) health_.count("seq_gaps");
-  have_seq_ = true;
-  last_seq_ = scan.scan_counter;
-  if (have_scan_) {
-    const double gap_s = core::us_to_s(arrival_mono - last_scan_mono_);
-    if (gap_s > 2.5 * period_s_) {
-      health_.count("scan_gaps");
-      last_gap_s_ = gap_s;
-      max_gap_s_ = std::max(max_gap_s_, gap_s);
-      spdlog::info("{}:{}: scans resumed after a {:.3f} s gap", opt_.host, opt_.port, gap_s);
-    }
-  }
-  last_scan_mono_ = arrival_mono;
-  have_scan_ = true;
-  backoff_.succeeded();
-
-  ssm::laser_scan_t msg = to_lcm(scan, opt_.id, stamp);
+void DriverApp::publish_scan(const core::StampedScan& scan) {
+  ssm::laser_scan_t msg = to_lcm(scan.scan, opt_.id, ScanStamp{scan.host_utime, scan.device_us});
   signer_.publish(lcm_, scan_channel_, msg, clock_.now_utime());
   ++published_;
-  health_.count("scans_published");
+}
+
+void DriverApp::log(const Session::Log& line, core::TimeUs now_mono) {
+  if (!line.key.empty() && !log_limit_.allow(line.key, now_mono)) return;
+  switch (line.level) {
+    case Session::LogLevel::kDebug: spdlog::debug("{}", line.text); break;
+    case Session::LogLevel::kInfo: spdlog::info("{}", line.text); break;
+    case Session::LogLevel::kWarn: spdlog::warn("{}", line.text); break;
+  }
 }
 
 void DriverApp::update_health(core::TimeUs now_mono) {
-  const auto c = stream_.counters();
-  health_.count("malformed_telegrams", static_cast<double>(c.malformed - malformed_reported_));
-  malformed_reported_ = c.malformed;
-  const double scan_age_s = have_scan_ ? core::us_to_s(now_mono - last_scan_mono_) : -1.0;
-  health_.set("connected", client_.open() ? 1.0 : 0.0);
+  // HEALTH counters follow the session's totals.
+  const auto sync = [this](const char* name, std::uint64_t total) {
+    health_.count(name, static_cast<double>(total) - health_.counter(name));
+  };
+  const auto sc = session_.stream_counters();
+  const auto& c = session_.counters();
+  sync("scans_published", published_);
+  sync("malformed_telegrams", sc.malformed);
+  sync("reconnects", c.reconnects);
+  sync("connect_failures", c.connect_failures);
+  sync("disconnects", c.disconnects);
+  sync("seq_gaps", c.seq_gaps);
+  sync("scan_gaps", c.scan_gaps);
+  const double scan_age_s = session_.scan_age_s(now_mono);
+  const double period_s = session_.period_s();
+  health_.set("connected", session_.streaming() ? 1.0 : 0.0);
   health_.set("scan_age_s", scan_age_s);
-  health_.set("last_gap_s", last_gap_s_);
-  health_.set("max_gap_s", max_gap_s_);
-  health_.set("clock_offset_us", static_cast<double>(offset_.offset_us() + epoch_minus_mono_us_));
-  health_.set("clock_resets", static_cast<double>(offset_.resets() + unwrap_.restarts()));
-  health_.set("garbage_bytes", static_cast<double>(c.garbage_bytes));
-  health_.set("device_errors", static_cast<double>(c.device_errors));
-  health_.set("expected_rate_hz", period_s_ > 0 ? 1.0 / period_s_ : 0.0);
+  health_.set("last_gap_s", c.last_gap_s);
+  health_.set("max_gap_s", c.max_gap_s);
+  health_.set("clock_offset_us", static_cast<double>(session_.clock_offset_us()));
+  health_.set("clock_resets", static_cast<double>(session_.clock_resets()));
+  health_.set("garbage_bytes", static_cast<double>(sc.garbage_bytes));
+  health_.set("device_errors", static_cast<double>(sc.device_errors));
+  health_.set("expected_rate_hz", period_s > 0 ? 1.0 / period_s : 0.0);
 
-  const std::string where = opt_.host + ":" + std::to_string(opt_.port);
-  if (!client_.open()) {
+  if (!session_.streaming()) {
+    // The connection's errors name host:port themselves.
+    const std::string why = session_.last_error().empty() ? where_ + ": not connected yet" : session_.last_error();
+    const std::string next =
+        session_.state() == Session::State::kConnecting
+            ? std::string("connecting")
+            : fmt::format("retry in {:.1f} s", std::max(0.0, core::us_to_s(session_.next_attempt_mono_us() - now_mono)));
     health_.set_level(ssm::health_t::LEVEL_ERROR,
-                      fmt::format("disconnected from {} for {:.1f} s ({}); retry in {:.1f} s", where,
-                                  core::us_to_s(now_mono - disconnected_since_mono_), last_error_,
-                                  std::max(0.0, core::us_to_s(next_attempt_mono_ - now_mono))));
-  } else if (scan_age_s < 0 || scan_age_s > 3.0 * period_s_) {
+                      fmt::format("disconnected for {:.1f} s ({}); {}",
+                                  core::us_to_s(now_mono - session_.disconnected_since_mono_us()), why, next));
+  } else if (scan_age_s < 0 || scan_age_s > 3.0 * period_s) {
     health_.set_level(ssm::health_t::LEVEL_ERROR,
-                      scan_age_s < 0 ? "connected to " + where + ", no scan yet"
-                                     : fmt::format("connected to {}, no scan for {:.2f} s", where, scan_age_s));
-  } else if (c.malformed > malformed_at_last_publish_) {
-    health_.set_level(ssm::health_t::LEVEL_WARN, fmt::format("streaming from {}; {} malformed telegrams skipped", where, c.malformed));
+                      scan_age_s < 0 ? "connected to " + where_ + ", no scan yet"
+                                     : fmt::format("connected to {}, no scan for {:.2f} s", where_, scan_age_s));
+  } else if (sc.malformed > malformed_at_last_publish_) {
+    health_.set_level(ssm::health_t::LEVEL_WARN,
+                      fmt::format("streaming from {}; {} malformed telegrams skipped", where_, sc.malformed));
   } else {
-    health_.set_level(ssm::health_t::LEVEL_OK, "streaming from " + where);
+    health_.set_level(ssm::health_t::LEVEL_OK, "streaming from " + where_);
   }
-  if (health_.maybe_publish(clock_.now_utime(), now_mono)) malformed_at_last_publish_ = c.malformed;
+  if (health_.maybe_publish(clock_.now_utime(), now_mono)) malformed_at_last_publish_ = sc.malformed;
 }
 
 void DriverApp::stop() {
-  if (client_.open()) client_.send_all(cola::frame("sEN LMDscandata 0"), 100);
-  client_.close();
+  if (session_.streaming() && conn_.send(Session::stop_request()).ok()) conn_.drain(100);
+  conn_.close();
 }
 
 }  // namespace ssm::scanner_driver

@@ -2,10 +2,13 @@
 // scanner_driver's app: keeps a CoLa-A stream from one scanner alive and
 // publishes every whole, valid scan as laser_scan_t (SPEC section 4).
 //
-// Loop turn: connect when due (exponential backoff after failures), read what
-// arrived, feed it to core::cola::ScanStream, stamp each scan on the host
-// clock through ClockOffsetEstimator, sign and publish it, and keep HEALTH
-// current. A stream that goes silent for stream_timeout_s is treated as lost.
+// What the link decides is core::ScannerSession's (when to connect and
+// reconnect, what to send, what the bytes are, how scans are stamped, when a
+// silent stream is lost); this app carries out its actions. Loop turn: poll
+// the connection (common::TcpConnection, non-blocking) for at most poll_ms,
+// hand the session what happened (connected, bytes, closed), tick it; sign
+// and publish the scans it returns, log what it says to (bad input at most
+// once a second per kind, core::LogRateLimit) and keep HEALTH current.
 //
 // Clocks (docs/time.md): scan utimes are epoch (the device clock mapped onto
 // the host's wall clock); every interval (backoff, stream timeout, scan age
@@ -17,11 +20,9 @@
 #include "ssm/common/clock.hpp"
 #include "ssm/common/health.hpp"
 #include "ssm/common/signed_channel.hpp"
-#include "ssm/core/base/backoff.hpp"
-#include "ssm/core/base/clock_offset.hpp"
-#include "ssm/core/devices/cola_stream.hpp"
-#include "ssm/core/base/device_clock.hpp"
-#include "tcp_client.hpp"
+#include "ssm/common/tcp.hpp"
+#include "ssm/core/base/log_rate_limit.hpp"
+#include "ssm/core/devices/scanner_session.hpp"
 
 namespace ssm::scanner_driver {
 
@@ -54,47 +55,37 @@ class DriverApp {
   // Sends "sEN LMDscandata 0" when connected (polite stop); then closes.
   void stop();
 
-  bool connected() const { return client_.open(); }
+  bool connected() const { return session_.streaming(); }
   std::uint64_t scans_published() const { return published_; }
-  std::uint64_t malformed() const { return stream_.counters().malformed; }
-  std::uint64_t reconnects() const { return reconnects_; }
-  const core::ClockOffsetEstimator& clock_offset() const { return offset_; }
+  std::uint64_t malformed() const { return session_.stream_counters().malformed; }
+  std::uint64_t reconnects() const { return session_.counters().reconnects; }
+  const core::ClockOffsetEstimator& clock_offset() const { return session_.clock_offset(); }
   const common::MessageSigner& signer() const { return signer_; }
 
  private:
   // *_mono: monotonic clock (intervals); *_utime: epoch (stamps).
-  void try_connect(core::TimeUs now_mono);
-  void lose_connection(core::TimeUs now_mono, const std::string& why);
-  void handle_bytes(const std::string& bytes, core::TimeUs arrival_utime, core::TimeUs arrival_mono);
-  void publish_scan(const core::cola::DecodedScan& scan, core::TimeUs arrival_utime, core::TimeUs arrival_mono);
+  void carry_out(const core::ScannerSession::Actions& actions, core::TimeUs now_mono);
+  void start_connect(core::TimeUs now_mono);
+  void send(const std::string& bytes, core::TimeUs now_mono);
+  short wait_for_io(core::TimeUs now_mono);  // the connection's revents
+  void service_io(short revents);
+  void publish_scan(const core::StampedScan& scan);
+  void log(const core::ScannerSession::Log& line, core::TimeUs now_mono);
   void update_health(core::TimeUs now_mono);
 
   lcm::LCM& lcm_;
   const common::Clock& clock_;
   DriverOptions opt_;
+  std::string where_;  // host:port
   std::string scan_channel_;
-  TcpClient client_;
-  core::cola::ScanStream stream_;
-  core::ClockOffsetEstimator offset_;
-  core::DurationUs epoch_minus_mono_us_ = 0;  // wall minus monotonic clock at the last scan
-  core::DeviceClockUnwrapper unwrap_;
-  core::Backoff backoff_;
+  common::TcpConnection conn_;
+  core::ScannerSession session_;
   common::HealthReporter health_;
   common::MessageSigner signer_;
-
-  core::TimeUs next_attempt_mono_ = 0;
-  core::TimeUs last_bytes_mono_ = 0;    // bytes last arrived
-  core::TimeUs last_scan_mono_ = 0;     // arrival of the last published scan (when have_scan_)
-  bool have_scan_ = false;
-  core::TimeUs disconnected_since_mono_ = 0;
-  std::string last_error_;
-  bool ever_connected_ = false;
-  bool have_seq_ = false;
-  std::uint32_t last_seq_ = 0;
-  double period_s_ = 0.04;            // from the telegrams' scan frequency
-  std::uint64_t published_ = 0, reconnects_ = 0;
-  std::uint64_t malformed_reported_ = 0, malformed_at_last_publish_ = 0;
-  double last_gap_s_ = 0.0, max_gap_s_ = 0.0;
+  core::LogRateLimit log_limit_;  // per Log key: one line a second
+  std::string read_buf_;
+  std::uint64_t published_ = 0;
+  std::uint64_t malformed_at_last_publish_ = 0;
 };
 
 }  // namespace ssm::scanner_driver

@@ -1,10 +1,7 @@
 #include "driver_app.hpp"
 
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
+#include <poll.h>
 
 #include <cmath>
 #include <string>
@@ -14,6 +11,7 @@
 #include "ssm/common/auth_config.hpp"
 #include "ssm/common/clock.hpp"
 #include "ssm/common/signed_channel.hpp"
+#include "ssm/common/tcp.hpp"
 #include "ssm/core/devices/cola_a.hpp"
 #include "ssm/laser_scan_t.hpp"
 
@@ -27,37 +25,32 @@ using ssm::test::metric;
 class TestScanner {
  public:
   TestScanner() {
-    listen_fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    a.sin_port = 0;
-    EXPECT_EQ(::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
-    EXPECT_EQ(::listen(listen_fd_, 1), 0);
-    socklen_t len = sizeof a;
-    ::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&a), &len);
-    port_ = ntohs(a.sin_port);
+    const common::TcpStatus st = listener_.listen("127.0.0.1", 0, 1);
+    EXPECT_TRUE(st.ok()) << st.error;
   }
-  ~TestScanner() {
-    if (client_fd_ >= 0) ::close(client_fd_);
-    ::close(listen_fd_);
-  }
-  int port() const { return port_; }
-  // Accepts the driver's connection (it connects in run_once; the backlog holds it).
+  int port() const { return listener_.port(); }
+  // Accepts the driver's connection (it connects in run_once; the backlog
+  // holds it) and returns its request (what came within 1 s).
   std::string accept_and_read_request() {
-    client_fd_ = ::accept(listen_fd_, nullptr, nullptr);
-    char buf[256];
-    const ssize_t n = ::recv(client_fd_, buf, sizeof buf, 0);
-    return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string{};
+    pollfd p{listener_.fd(), POLLIN, 0};
+    if (::poll(&p, 1, 1000) <= 0 || !listener_.accept(client_).ok()) return {};
+    std::string request;
+    for (int i = 0; i < 100 && request.find('\x03') == std::string::npos; ++i) {
+      pollfd c{client_.fd(), POLLIN, 0};
+      ::poll(&c, 1, 10);
+      if (client_.read_available(request).closed()) break;
+    }
+    return request;
   }
-  void send(const std::string& bytes) { ASSERT_EQ(::send(client_fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL), static_cast<ssize_t>(bytes.size())); }
-  void drop_client() {
-    ::close(client_fd_);
-    client_fd_ = -1;
+  void send(const std::string& bytes) {
+    ASSERT_TRUE(client_.send(bytes).ok());
+    ASSERT_TRUE(client_.drain(1000).ok());
   }
+  void drop_client() { client_.close(); }
 
  private:
-  int listen_fd_ = -1, client_fd_ = -1, port_ = 0;
+  common::TcpListener listener_;
+  common::TcpConnection client_;
 };
 
 // A 1081-beam scan k: ranges 1000 + k mm, measured at device time scan_us, sent at tx_us.
@@ -253,6 +246,47 @@ TEST_F(DriverAppTest, SenderNameComesFromTheOptions) {
   pump(app, 3);
   ASSERT_EQ(rx_.scans.size(), 1u);
   EXPECT_EQ(rx_.scans[0].sender, "left_driver");
+}
+
+// The connection's error (naming host:port and the errno text) reaches HEALTH;
+// the attempt is counted and retried after the initial backoff.
+TEST_F(DriverAppTest, ARefusedConnectionIsCountedAndNamedInHealth) {
+  int closed_port = 0;
+  {
+    common::TcpListener gone;
+    ASSERT_TRUE(gone.listen("127.0.0.1", 0).ok());
+    closed_port = gone.port();
+  }
+  DriverOptions o = options();
+  o.port = closed_port;
+  DriverApp app(lcm_, clock_, o);
+  pump(app, 2);
+  EXPECT_FALSE(app.connected());
+  ASSERT_FALSE(rx_.health.empty());
+  const auto& h = rx_.health.back();
+  EXPECT_EQ(h.level, ssm::health_t::LEVEL_ERROR);
+  EXPECT_EQ(metric(h, "connect_failures"), 1.0);  // the clock stood still: no second attempt yet
+  EXPECT_EQ(metric(h, "connected"), 0.0);
+  EXPECT_EQ(h.status_text, "disconnected for 0.0 s (127.0.0.1:" + std::to_string(closed_port) +
+                               ": connect: Connection refused); retry in 0.1 s");
+}
+
+TEST_F(DriverAppTest, ASilentStreamIsLostAndRetried) {
+  DriverApp app(lcm_, clock_, options());
+  app.run_once();
+  ASSERT_TRUE(app.connected());
+  scanner_.accept_and_read_request();
+  clock_.advance_us(1'000'000);  // exactly the stream timeout: not yet
+  pump(app, 1);
+  EXPECT_TRUE(app.connected());
+  clock_.advance_us(1);
+  pump(app, 1);
+  EXPECT_FALSE(app.connected());
+  ASSERT_FALSE(rx_.health.empty());
+  const auto& h = rx_.health.back();  // published at once
+  EXPECT_EQ(metric(h, "disconnects"), 1.0);
+  EXPECT_EQ(h.status_text,
+            "disconnected for 0.0 s (127.0.0.1:" + std::to_string(scanner_.port()) + ": no data for 1.0 s); retry in 0.1 s");
 }
 
 }  // namespace
