@@ -2,9 +2,9 @@
 
 #include <poll.h>
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace ssm::sim {
 
@@ -12,7 +12,7 @@ namespace ctl = core::controller;
 
 RobotServer::RobotServer(const core::RobotScenario& robot, const std::string& bind_address, double t0_s)
     : robot_(robot), motion_(robot.program, robot.dynamics, t0_s) {
-  listen_fd_ = listen_tcp(bind_address, robot.port);
+  if (const auto st = listener_.listen(bind_address, robot.port); !st.ok()) throw std::runtime_error(st.error);
   // The shuttle moves the rail only: z and orientation are those of the home posture.
   const auto q = core::rail_joints_for_tcp_x(robot.model, robot.program.from.x_m);
   if (q) {
@@ -28,23 +28,25 @@ RobotServer::RobotServer(const core::RobotScenario& robot, const std::string& bi
                robot.port, robot.watchdog_s);
 }
 
-RobotServer::~RobotServer() {
-  if (listen_fd_ >= 0) ::close(listen_fd_);
-}
-
 TcpState RobotServer::tcp() const {
   return {motion_.tcp(), tcp_z_m_, motion_.velocity(), motion_.speed_m_s(), motion_.motion_state()};
 }
 
-void RobotServer::drop_connection(double t_s, const char* why) {
+void RobotServer::drop_connection(double t_s, const std::string& why) {
   spdlog::warn("robot controller: bridge connection lost ({}): stopping", why);
-  peer_.reset();
+  bridge_.close();
+  session_ = false;
   motion_.stop(t_s);
 }
 
+void RobotServer::send(std::string_view line) {
+  // Too far behind (the queue is full): dropped; update() stops the robot.
+  if (bridge_.send(line).code == common::TcpStatus::Code::kFull) bridge_.close();
+}
+
 void RobotServer::update(double t_s) {
-  if (peer_ && !peer_->open()) drop_connection(t_s, "closed");
-  if (peer_ && !watchdog_tripped_ && t_s - last_rx_s_ > robot_.watchdog_s) {
+  if (session_ && !bridge_.is_open()) drop_connection(t_s, "closed");
+  if (session_ && !watchdog_tripped_ && t_s - last_rx_s_ > robot_.watchdog_s) {
     // The stop takes effect when the watchdog expired, not when we noticed.
     const double expiry = last_rx_s_ + robot_.watchdog_s;
     motion_.stop(std::max(expiry, motion_.time_s()));
@@ -53,7 +55,7 @@ void RobotServer::update(double t_s) {
     spdlog::warn("robot controller: no bridge line for {} s: watchdog stop", robot_.watchdog_s);
   }
   motion_.advance_to(t_s);
-  if (!peer_) return;
+  if (!session_) return;
   if (t_s >= next_state_s_) {
     ctl::StateLine s;
     s.seq = ++state_seq_;
@@ -76,7 +78,7 @@ void RobotServer::update(double t_s) {
       case core::MotionState::kSlow: s.motion = "SLOW"; break;
       case core::MotionState::kPaused: s.motion = "PAUSED"; break;
     }
-    peer_->send(ctl::format_state(s));
+    send(ctl::format_state(s));
     ++stats_.states_sent;
     next_state_s_ += kStatePeriod_s;
     if (next_state_s_ < t_s) next_state_s_ = t_s + kStatePeriod_s;  // after a stall, do not burst
@@ -84,14 +86,15 @@ void RobotServer::update(double t_s) {
 }
 
 void RobotServer::service(double t_s) {
-  for (int fd; (fd = accept_peer(listen_fd_)) >= 0;) {
+  for (common::TcpConnection conn; listener_.accept(conn, {kMaxQueuedBytes, false}).ok();) {
     if (connected()) {
-      ::close(fd);  // one bridge at a time
+      conn.close();  // one bridge at a time
       ++stats_.refused;
       spdlog::warn("robot controller: refused a second connection");
       continue;
     }
-    peer_ = std::make_unique<Peer>(fd);
+    bridge_ = std::move(conn);
+    session_ = true;
     splitter_ = {};
     state_seq_ = 0;
     last_rx_s_ = t_s;
@@ -99,21 +102,21 @@ void RobotServer::service(double t_s) {
     next_state_s_ = t_s;
     motion_.stop(t_s);  // stopped until the first SLOW or RESUME
     ++stats_.connections;
-    peer_->send(ctl::format_hello(robot_.model.name, robot_.model.dof()));
+    send(ctl::format_hello(robot_.model.name, robot_.model.dof()));
     spdlog::info("robot controller: bridge connected");
   }
-  if (!peer_) return;
-  const auto data = peer_->read_available();
-  if (data) {
-    splitter_.feed(*data);
-    bool too_long = false;
-    while (const auto line = splitter_.next(too_long)) on_line(*line, too_long, t_s);
-  }
-  if (peer_ && !peer_->open()) drop_connection(t_s, "closed by the bridge");
+  if (!session_) return;
+  bridge_.flush();   // what an earlier send left (POLLOUT); closes on error
+  std::string data;
+  const common::TcpStatus st = bridge_.read_available(data);
+  splitter_.feed(data);   // lines that came before a close still count
+  bool too_long = false;
+  while (const auto line = splitter_.next(too_long)) on_line(*line, too_long, t_s);
+  if (session_ && !bridge_.is_open()) drop_connection(t_s, st.closed() ? st.error : "closed");
 }
 
 void RobotServer::on_line(const std::string& line, bool too_long, double t_s) {
-  if (!peer_) return;
+  if (!session_) return;
   ++stats_.lines;
   if (too_long) {
     ++stats_.line_errors;
@@ -123,7 +126,7 @@ void RobotServer::on_line(const std::string& line, bool too_long, double t_s) {
   if (const auto* e = std::get_if<ctl::LineError>(&parsed)) {
     ++stats_.line_errors;
     spdlog::warn("robot controller: bad bridge line '{}': {}", line.substr(0, 60), e->why);
-    if (e->seq) peer_->send(ctl::format_ack(*e->seq, false, e->why));
+    if (e->seq) send(ctl::format_ack(*e->seq, false, e->why));
     return;  // a malformed line neither moves the robot nor feeds the watchdog
   }
   const auto& cmd = std::get<ctl::BridgeLine>(parsed);
@@ -134,17 +137,16 @@ void RobotServer::on_line(const std::string& line, bool too_long, double t_s) {
     case ctl::BridgeOp::kSlow: motion_.slow(t_s, cmd.limit_m_s); watchdog_tripped_ = false; break;
     case ctl::BridgeOp::kResume: motion_.resume(t_s); watchdog_tripped_ = false; break;
   }
-  peer_->send(ctl::format_ack(cmd.seq, true));
+  send(ctl::format_ack(cmd.seq, true));
 }
 
 void RobotServer::add_poll_fds(std::vector<pollfd>& fds) const {
-  fds.push_back({listen_fd_, POLLIN, 0});
-  if (peer_ && peer_->open())
-    fds.push_back({peer_->fd(), static_cast<short>(POLLIN | (peer_->wants_write() ? POLLOUT : 0)), 0});
+  fds.push_back({listener_.fd(), listener_.poll_events(), 0});
+  if (bridge_.is_open()) fds.push_back({bridge_.fd(), bridge_.poll_events(), 0});
 }
 
 double RobotServer::next_event_s() const {
-  if (!peer_) return 1e18;
+  if (!session_) return 1e18;
   return std::min(next_state_s_, watchdog_tripped_ ? 1e18 : last_rx_s_ + robot_.watchdog_s);
 }
 

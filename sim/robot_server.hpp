@@ -5,14 +5,13 @@
 #include <poll.h>
 
 #include <cstdint>
-#include <memory>
 #include <string>
 #include <vector>
 
+#include "ssm/common/tcp.hpp"
 #include "ssm/core/sim/robot_motion.hpp"
 #include "ssm/core/sim/scenario.hpp"
 #include "ssm/core/devices/sim_controller_protocol.hpp"
-#include "tcp_endpoint.hpp"
 
 namespace ssm::sim {
 
@@ -36,9 +35,10 @@ struct TcpState {
 class RobotServer {
  public:
   static constexpr double kStatePeriod_s = 0.008;
+  // A bridge further behind than this is dropped (a stalled bridge never stalls the world).
+  static constexpr std::size_t kMaxQueuedBytes = 4 * 1024 * 1024;
 
   RobotServer(const core::RobotScenario& robot, const std::string& bind_address, double t0_s);
-  ~RobotServer();
 
   // Advances the motion to t_s, applies the watchdog, sends STATE when due.
   void update(double t_s);
@@ -48,17 +48,19 @@ class RobotServer {
   double next_event_s() const;
 
   TcpState tcp() const;
-  bool connected() const { return peer_ && peer_->open(); }
+  bool connected() const { return bridge_.is_open(); }
   const RobotStats& stats() const { return stats_; }
 
  private:
   void on_line(const std::string& line, bool too_long, double t_s);
-  void drop_connection(double t_s, const char* why);
+  void drop_connection(double t_s, const std::string& why);
+  void send(std::string_view line);
 
   const core::RobotScenario& robot_;
   core::ShuttleMotion motion_;
-  int listen_fd_ = -1;
-  std::unique_ptr<Peer> peer_;
+  common::TcpListener listener_;
+  common::TcpConnection bridge_;
+  bool session_ = false;   // a bridge connected and not dropped yet (its close is handled once)
   core::controller::LineSplitter splitter_;
   std::int64_t state_seq_ = 0;
   double next_state_s_ = 0.0;

@@ -2,12 +2,12 @@
 
 #include <poll.h>
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 #include <utility>
 
 namespace ssm::sim {
@@ -22,13 +22,9 @@ ScannerServer::ScannerServer(const core::ScannerConfig& cfg, const std::string& 
       period_s_(1.0 / cfg.rate_hz),
       next_scan_s_(first_scan_s),
       drift_(drift_ppm * 1e-6) {
-  listen_fd_ = listen_tcp(bind_address, cfg.port);
+  if (const auto st = listener_.listen(bind_address, cfg.port); !st.ok()) throw std::runtime_error(st.error);
   spdlog::info("scanner '{}' serving CoLa-A on {}:{} ({} beams, {} Hz, latency {} s)", cfg.id, bind_address,
                cfg.port, cfg.beam_count(), cfg.rate_hz, cfg.latency_s);
-}
-
-ScannerServer::~ScannerServer() {
-  if (listen_fd_ >= 0) ::close(listen_fd_);
 }
 
 std::uint32_t ScannerServer::device_us(double t_s) const {
@@ -82,71 +78,73 @@ void ScannerServer::send_due(double t_s) {
     send_late_max_s_ = std::max(send_late_max_s_, t_s - pending_.front().send_s);
     for (auto& c : clients_)   // none while unplugged: the telegram is lost
       if (c.streaming) {
-        c.peer->send(pending_.front().bytes);
+        send_to(c, pending_.front().bytes);
         ++stats_.telegrams_sent;
       }
     pending_.pop_front();
   }
-  for (auto& c : clients_) c.peer->flush();   // also what an earlier send left (POLLOUT)
+  for (auto& c : clients_) c.conn.flush();   // also what an earlier send left (POLLOUT); closes on error
   const auto before = clients_.size();
-  std::erase_if(clients_, [](const Client& c) { return !c.peer->open(); });
+  std::erase_if(clients_, [](const Client& c) { return !c.conn.is_open(); });
   if (clients_.size() != before) {
     stats_.clients_dropped += before - clients_.size();
     spdlog::info("scanner '{}': client gone ({} left)", cfg_.id, clients_.size());
   }
 }
 
+void ScannerServer::send_to(Client& c, std::string_view bytes) {
+  // Too far behind (the queue is full): dropped, as a device would drop it.
+  if (c.conn.send(bytes).code == common::TcpStatus::Code::kFull) c.conn.close();
+}
+
 void ScannerServer::set_plugged_in(bool plugged_in) {
   if (plugged_in == this->plugged_in()) return;
   if (plugged_in) {
-    try {
-      listen_fd_ = listen_tcp(bind_address_, cfg_.port);
+    if (const auto st = listener_.listen(bind_address_, cfg_.port); st.ok())
       spdlog::warn("scanner '{}': plugged back in, listening on {}:{}", cfg_.id, bind_address_, cfg_.port);
-    } catch (const std::exception& e) {   // e.g. the port taken meanwhile: stay unplugged, retry
-      spdlog::error("scanner '{}': cannot listen again: {}", cfg_.id, e.what());
-    }
+    else  // e.g. the port taken meanwhile: stay unplugged, retry
+      spdlog::error("scanner '{}': cannot listen again: {}", cfg_.id, st.error);
     return;
   }
-  ::close(listen_fd_);
-  listen_fd_ = -1;
+  listener_.close();
   stats_.clients_dropped += clients_.size();
-  clients_.clear();   // Peer's destructor closes the connection
+  clients_.clear();   // closing each connection
   ++stats_.unplugs;
   spdlog::warn("scanner '{}': unplugged (port {} closed)", cfg_.id, cfg_.port);
 }
 
 void ScannerServer::service() {
-  if (listen_fd_ < 0) return;
-  for (int fd; (fd = accept_peer(listen_fd_)) >= 0;) {
-    clients_.push_back({std::make_unique<Peer>(fd), {}, false});
+  if (!plugged_in()) return;
+  for (common::TcpConnection conn; listener_.accept(conn, {kMaxQueuedBytes, false}).ok();) {
+    clients_.push_back({std::move(conn), {}, false});
     ++stats_.clients_accepted;
     spdlog::info("scanner '{}': client connected ({} now)", cfg_.id, clients_.size());
   }
+  std::string data;
   for (auto& c : clients_) {
-    const auto data = c.peer->read_available();
-    if (!data) continue;
-    c.framer.feed(*data);
+    data.clear();
+    c.conn.read_available(data);   // a close shows as !is_open(): dropped in send_due
+    c.framer.feed(data);
     while (const auto body = c.framer.next()) {
       if (*body == "sEN LMDscandata 1") {
         c.streaming = true;
-        c.peer->send(cola::frame("sEA LMDscandata 1"));
+        send_to(c, cola::frame("sEA LMDscandata 1"));
       } else if (*body == "sEN LMDscandata 0") {
         c.streaming = false;
-        c.peer->send(cola::frame("sEA LMDscandata 0"));
+        send_to(c, cola::frame("sEA LMDscandata 0"));
       } else {
         ++stats_.bad_requests;
         spdlog::warn("scanner '{}': unsupported request '{}'", cfg_.id, body->substr(0, 40));
-        c.peer->send(cola::frame("sFA 1"));
+        send_to(c, cola::frame("sFA 1"));
       }
     }
   }
 }
 
 void ScannerServer::add_poll_fds(std::vector<pollfd>& fds) const {
-  if (listen_fd_ >= 0) fds.push_back({listen_fd_, POLLIN, 0});
+  if (plugged_in()) fds.push_back({listener_.fd(), listener_.poll_events(), 0});
   for (const auto& c : clients_)
-    if (c.peer->open())
-      fds.push_back({c.peer->fd(), static_cast<short>(POLLIN | (c.peer->wants_write() ? POLLOUT : 0)), 0});
+    if (c.conn.is_open()) fds.push_back({c.conn.fd(), c.conn.poll_events(), 0});
 }
 
 double ScannerServer::next_send_s() const {

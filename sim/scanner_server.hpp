@@ -13,15 +13,14 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
-#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "ssm/core/cell/cell_config.hpp"
 #include "ssm/core/devices/cola_a.hpp"
+#include "ssm/common/tcp.hpp"
 #include "ssm/core/sim/scan_raycast.hpp"
-#include "tcp_endpoint.hpp"
 
 namespace ssm::sim {
 
@@ -39,9 +38,10 @@ class ScannerServer {
   // first_scan_s staggers scanners; drift_ppm makes the device clock run fast (+) or slow.
   ScannerServer(const core::ScannerConfig& cfg, const std::string& bind_address, std::uint64_t seed,
                 double first_scan_s, double drift_ppm);
-  ~ScannerServer();
 
   static constexpr double kMeasureAheadS = 0.005;
+  // A client further behind than this is dropped: a stalled client never stalls the world.
+  static constexpr std::size_t kMaxQueuedBytes = 4 * 1024 * 1024;
 
   // Measures every scan due by t_s + kMeasureAheadS (scene_at(t) gives the
   // world at time t), then sends every telegram whose send time has come.
@@ -63,7 +63,7 @@ class ScannerServer {
   // telegrams are lost; plugging back in listens again. The device keeps
   // measuring (its counter and clock run on).
   void set_plugged_in(bool plugged_in);
-  bool plugged_in() const { return listen_fd_ >= 0; }
+  bool plugged_in() const { return listener_.listening(); }
 
   const core::ScannerConfig& config() const { return cfg_; }
   const ScannerStats& stats() const { return stats_; }
@@ -73,7 +73,7 @@ class ScannerServer {
 
  private:
   struct Client {
-    std::unique_ptr<Peer> peer;
+    common::TcpConnection conn;
     core::cola::Framer framer;
     bool streaming = false;
   };
@@ -83,10 +83,11 @@ class ScannerServer {
   };
 
   std::uint32_t device_us(double t_s) const;
+  void send_to(Client& c, std::string_view bytes);
 
   core::ScannerConfig cfg_;
   std::string bind_address_;
-  int listen_fd_ = -1;
+  common::TcpListener listener_;
   std::mt19937_64 rng_;
   double period_s_;
   double next_scan_s_;

@@ -3,16 +3,14 @@
 // EOF, a new connection is refused) until it is plugged back in.
 #include "scanner_server.hpp"
 
-#include <arpa/inet.h>
 #include <gtest/gtest.h>
-#include <netinet/in.h>
 #include <poll.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
 #include <string>
+
+#include "ssm/common/clock.hpp"
+#include "ssm/common/tcp.hpp"
 
 namespace ssm::sim {
 namespace {
@@ -30,30 +28,33 @@ core::ScannerConfig scanner(int port) {
   return s;
 }
 
-// A blocking client socket connected to 127.0.0.1:port, or -1 with errno set.
-int connect_to(int port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_port = htons(static_cast<uint16_t>(port));
-  ::inet_pton(AF_INET, "127.0.0.1", &a.sin_addr);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-    const int e = errno;
-    ::close(fd);
-    errno = e;
-    return -1;
+// A client of 127.0.0.1:port once the handshake is done (or closed: `status` says why).
+common::TcpConnection connect_to(int port, common::TcpStatus* status = nullptr) {
+  common::TcpConnection c;
+  const common::SystemClock clock;
+  common::TcpStatus st = c.connect("127.0.0.1", port, clock.now_mono(), 1'000'000);
+  for (int i = 0; i < 100 && st.code == common::TcpStatus::Code::kPending; ++i) {
+    pollfd p{c.fd(), c.poll_events(), 0};
+    ::poll(&p, 1, 10);
+    st = c.update_connect(clock.now_mono());
   }
-  return fd;
+  if (status) *status = st;
+  return c;
 }
 
-// What arrives on fd within timeout_ms ("" on EOF or nothing).
-std::string read_some(int fd, int timeout_ms, bool* eof = nullptr) {
-  pollfd p{fd, POLLIN, 0};
+// What arrives on c within timeout_ms ("" on EOF or nothing).
+std::string read_some(common::TcpConnection& c, int timeout_ms, bool* eof = nullptr) {
+  pollfd p{c.fd(), POLLIN, 0};
   if (::poll(&p, 1, timeout_ms) <= 0) return {};
-  char buf[65536];
-  const ssize_t n = ::read(fd, buf, sizeof buf);
-  if (eof) *eof = n == 0;
-  return n > 0 ? std::string(buf, static_cast<std::size_t>(n)) : std::string{};
+  std::string got;
+  const bool closed = c.read_available(got).closed();
+  if (eof) *eof = closed;
+  return got;
+}
+
+void send_enable(common::TcpConnection& c) {
+  ASSERT_TRUE(c.send("\x02sEN LMDscandata 1\x03").ok());
+  ASSERT_TRUE(c.drain(500).ok());
 }
 
 // Lets the server accept and read what the client sent.
@@ -68,12 +69,12 @@ TEST(ScannerServer, StreamsAfterEnableAndUnplugClosesThePortUntilPluggedBackIn) 
   const int port = test_port();
   ScannerServer server(scanner(port), "127.0.0.1", 1, 0.0, 0.0);
   const auto empty_scene = [](double) { return core::Scene{}; };
-  int c = connect_to(port);
-  ASSERT_GE(c, 0) << "connect: " << std::strerror(errno);
+  common::TcpStatus st;
+  common::TcpConnection c = connect_to(port, &st);
+  ASSERT_TRUE(st.ok()) << st.error;
   service_for(server);
   ASSERT_EQ(server.client_count(), 1u);
-  const std::string enable = "\x02sEN LMDscandata 1\x03";
-  ASSERT_EQ(::write(c, enable.data(), enable.size()), static_cast<ssize_t>(enable.size()));
+  send_enable(c);
   service_for(server);
   EXPECT_EQ(read_some(c, 500), "\x02sEA LMDscandata 1\x03");
   server.update(0.0, empty_scene);   // the scan at t = 0, latency 0: sent now
@@ -87,19 +88,17 @@ TEST(ScannerServer, StreamsAfterEnableAndUnplugClosesThePortUntilPluggedBackIn) 
   bool eof = false;
   for (int i = 0; i < 50 && !eof; ++i) read_some(c, 100, &eof);   // drain, then EOF
   EXPECT_TRUE(eof) << "the client did not see its connection close";
-  ::close(c);
-  EXPECT_EQ(connect_to(port), -1);
-  EXPECT_EQ(errno, ECONNREFUSED);
+  connect_to(port, &st);
+  EXPECT_EQ(st.error, "127.0.0.1:" + std::to_string(port) + ": connect: Connection refused");
   server.update(0.04, empty_scene);   // measured while unplugged: lost, no crash
   service_for(server, 2);
 
   server.set_plugged_in(true);
   EXPECT_TRUE(server.plugged_in());
-  c = connect_to(port);
-  ASSERT_GE(c, 0) << "connect after replug: " << std::strerror(errno);
+  c = connect_to(port, &st);
+  ASSERT_TRUE(st.ok()) << "connect after replug: " << st.error;
   service_for(server);
   EXPECT_EQ(server.client_count(), 1u);
-  ::close(c);
 }
 
 TEST(ScannerServer, MeasuresAheadAndSendsAtTheScanInstantPlusLatency) {
@@ -108,11 +107,11 @@ TEST(ScannerServer, MeasuresAheadAndSendsAtTheScanInstantPlusLatency) {
   cfg.latency_s = 0.0;
   ScannerServer server(cfg, "127.0.0.1", 1, 0.0, 0.0);
   const auto empty_scene = [](double) { return core::Scene{}; };
-  const int c = connect_to(port);
-  ASSERT_GE(c, 0) << "connect: " << std::strerror(errno);
+  common::TcpStatus st;
+  common::TcpConnection c = connect_to(port, &st);
+  ASSERT_TRUE(st.ok()) << st.error;
   service_for(server);
-  const std::string enable = "\x02sEN LMDscandata 1\x03";
-  ASSERT_EQ(::write(c, enable.data(), enable.size()), static_cast<ssize_t>(enable.size()));
+  send_enable(c);
   service_for(server);
   EXPECT_EQ(read_some(c, 500), "\x02sEA LMDscandata 1\x03");
   server.update(0.0, empty_scene);
@@ -133,7 +132,29 @@ TEST(ScannerServer, MeasuresAheadAndSendsAtTheScanInstantPlusLatency) {
   EXPECT_EQ(server.stats().telegrams_sent, 2u);
   EXPECT_EQ(server.stats().scans_measured, 2u);
   EXPECT_EQ(read_some(c, 500).rfind("\x02sSN LMDscandata", 0), 0u);
-  ::close(c);
+}
+
+// A client that asks for scans and then stops reading fills the kernel's
+// buffers, then its 4 MiB queue: it is dropped, and the server never blocks.
+TEST(ScannerServer, AClientThatStopsReadingIsDroppedNotWaitedFor) {
+  const int port = test_port() + 2;
+  core::ScannerConfig cfg = scanner(port);
+  ScannerServer server(cfg, "127.0.0.1", 1, 0.0, 0.0);
+  const auto empty_scene = [](double) { return core::Scene{}; };
+  common::TcpStatus st;
+  common::TcpConnection c = connect_to(port, &st);
+  ASSERT_TRUE(st.ok()) << st.error;
+  service_for(server);
+  send_enable(c);
+  service_for(server);
+  ASSERT_EQ(server.client_count(), 1u);
+  const std::size_t telegram_bytes = server.make_telegram(0.0, core::Scene{}).size();
+  // Never more than queue + kernel buffers (a few MiB on loopback) of telegrams.
+  const auto most = static_cast<int>((ScannerServer::kMaxQueuedBytes + (64u << 20)) / telegram_bytes);
+  double t = 0.0;
+  for (int i = 0; i < most && server.client_count() == 1; ++i, t += 0.04) server.update(t, empty_scene);
+  EXPECT_EQ(server.client_count(), 0u);
+  EXPECT_EQ(server.stats().clients_dropped, 1u);
 }
 
 }  // namespace
