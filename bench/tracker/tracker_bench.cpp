@@ -230,15 +230,13 @@ const std::filesystem::path& real_like_log() {
   return file;
 }
 
-// Offline re-tracking of the real-like log. Args: dynamic occlusion every N
-// frames (0 = off), writer thread (1) or not (0, ssm_retrack's default). Counters: speed_x (log
-// seconds per wall second, best of the iterations), the time split of the
-// best run (ms), events and MB of the log.
+// Offline re-tracking of the real-like log. Arg: dynamic occlusion every N
+// frames (0 = off). Counters: speed_x (log seconds per wall second, best of
+// the iterations), the time split of the best run (ms), events and MB of the log.
 void BM_RetrackRealLog(benchmark::State& state, const std::string& impl) {
   tools::RetrackOptions o;
   o.config = config();
   o.config.pipeline.occlusion_every_n_frames = static_cast<int>(state.range(0));
-  o.writer_thread = state.range(1) != 0;
   o.impl = impl;
   o.log = real_like_log();
   o.background_frames = 20;
@@ -257,14 +255,14 @@ void BM_RetrackRealLog(benchmark::State& state, const std::string& impl) {
   state.counters["other_ms"] = 1e3 * best.other_s;
   state.counters["decode_ms"] = 1e3 * best.decode_s;
   state.counters["track_ms"] = 1e3 * best.track_s;
-  state.counters["wait_ms"] = 1e3 * best.write_wait_s;
+  state.counters["write_ms"] = 1e3 * best.write_s;
   state.counters["events"] = static_cast<double>(best.events_in);
   state.counters["MB"] = static_cast<double>(std::filesystem::file_size(o.log)) * 1e-6;
 }
 BENCHMARK_CAPTURE(BM_RetrackRealLog, legs, std::string("legs"))
-    ->ArgsProduct({{0, 10, 1}, {0}})->Args({0, 1})->Args({10, 1})->Unit(benchmark::kMillisecond)->Iterations(5);
+    ->Arg(0)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK_CAPTURE(BM_RetrackRealLog, pcl, std::string("pcl"))
-    ->ArgsProduct({{0, 10, 1}, {0}})->Unit(benchmark::kMillisecond)->Iterations(5);
+    ->Arg(0)->Arg(10)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 }  // namespace
 

@@ -8,89 +8,155 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <limits>
 #include <cstring>
-#include <unordered_map>
+#include <limits>
 
 namespace ssm::logger {
 
-namespace {
+// ---- LogStream ----
 
-uint64_t be(const uint8_t* p, int n) { return read_big_endian(p, n); }
+LogStream::LogStream(const std::filesystem::path& path) : LogStream(path, Options{}) {}
 
-}  // namespace
-
-LogReader::LogReader(const std::filesystem::path& path) : LogReader(path, Options{}) {}
-
-LogReader::LogReader(const std::filesystem::path& path, Options options) : path_(path) {
-  fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd_ < 0) throw LogError(path.string() + ": cannot open: " + std::strerror(errno));
-  struct stat st {};
-  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(fd_);
-    throw LogError(path.string() + ": not a regular file");
-  }
-  file_bytes_ = static_cast<uint64_t>(st.st_size);
-  if (file_bytes_ > 0) {
-    void* m = ::mmap(nullptr, file_bytes_, PROT_READ, MAP_PRIVATE, fd_, 0);
-    if (m == MAP_FAILED) {
-      ::close(fd_);
-      throw LogError(path.string() + ": cannot map: " + std::strerror(errno));
-    }
-    ::madvise(m, file_bytes_, MADV_SEQUENTIAL);
-    map_ = static_cast<const uint8_t*>(m);
-  }
-  try {
-    build_index(options.stop_at_corruption);
-  } catch (...) {
-    if (map_) ::munmap(const_cast<uint8_t*>(map_), file_bytes_);
-    ::close(fd_);
-    throw;
-  }
+LogStream::LogStream(const std::filesystem::path& path, Options options) : path_(path), opt_(options) {
+  opt_.chunk_bytes = std::max<std::size_t>(opt_.chunk_bytes, 4096);
+  open_file();
+  ::posix_fadvise(fd_, 0, 0, POSIX_FADV_SEQUENTIAL);
 }
 
-LogReader::~LogReader() {
+LogStream::LogStream(const std::filesystem::path& path, bool stop_at_corruption, Mapped) : path_(path) {
+  opt_.stop_at_corruption = stop_at_corruption;
+  open_file();
+  if (file_bytes_ == 0) return;
+  void* m = ::mmap(nullptr, file_bytes_, PROT_READ, MAP_PRIVATE, fd_, 0);
+  if (m == MAP_FAILED) {
+    const int err = errno;
+    ::close(fd_);
+    throw LogError(path_.string() + ": cannot map: " + std::strerror(err));
+  }
+  ::madvise(m, file_bytes_, MADV_SEQUENTIAL);
+  map_ = static_cast<const uint8_t*>(m);
+  end_ = static_cast<std::size_t>(file_bytes_);
+  read_bytes_ = file_bytes_;
+}
+
+LogStream::~LogStream() {
   if (map_) ::munmap(const_cast<uint8_t*>(map_), file_bytes_);
   if (fd_ >= 0) ::close(fd_);
 }
 
-void LogReader::build_index(bool stop_at_corruption) {
-  std::unordered_map<std::string_view, uint32_t> ids;
-  uint64_t off = 0;
-  const auto corrupt = [&](const std::string& what) {
-    std::string msg = event_error_message(path_.string(), off, index_.size(), what);
-    if (!stop_at_corruption) throw LogError(msg);
-    corruption_ = msg;
-  };
-  while (off < file_bytes_) {
-    const uint64_t left = file_bytes_ - off;
-    const ParsedEvent e = parse_event(map_ + off, static_cast<std::size_t>(left));
-    if (e.status == EventStatus::kIncomplete) { tail_bytes_ = left; return; }
-    if (!e.ok()) {
-      corrupt(event_error_text(e));
-      return;
+void LogStream::open_file() {
+  fd_ = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd_ < 0) throw LogError(path_.string() + ": cannot open: " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    throw LogError(path_.string() + ": not a regular file");
+  }
+  file_bytes_ = static_cast<uint64_t>(st.st_size);
+}
+
+bool LogStream::stop_at(const std::string& what) {
+  const std::string msg = event_error_message(path_.string(), consumed_, events_, what);
+  if (!opt_.stop_at_corruption) throw LogError(msg);
+  corruption_ = msg;
+  done_ = true;
+  return false;
+}
+
+bool LogStream::refill(std::size_t need) {
+  if (read_bytes_ >= file_bytes_) return false;   // mapped, or all read
+  // The other chunk starts with the unparsed rest of this one (the start of
+  // an event); every event of this one has been returned: it is released.
+  const std::size_t carry = end_ - pos_;
+  const uint64_t left = file_bytes_ - read_bytes_;
+  // Never larger than what the file still holds: a length running past the
+  // end is a cut-off event, not a reason to allocate.
+  const std::size_t want = std::max<std::size_t>(
+      opt_.chunk_bytes, static_cast<std::size_t>(std::min<uint64_t>(need, carry + left)));
+  spare_.resize(want);
+  if (carry > 0) std::memcpy(spare_.data(), chunk_.data() + pos_, carry);
+  if (release_hook_) release_hook_();
+  std::swap(chunk_, spare_);
+  pos_ = 0;
+  end_ = carry;
+  while (end_ < chunk_.size() && read_bytes_ < file_bytes_) {
+    const std::size_t ask = static_cast<std::size_t>(std::min<uint64_t>(chunk_.size() - end_, file_bytes_ - read_bytes_));
+    const ssize_t r = ::read(fd_, chunk_.data() + end_, ask);
+    if (r < 0) {
+      if (errno == EINTR) continue;
+      throw LogError(path_.string() + ": read failed at byte offset " + std::to_string(read_bytes_) + ": " +
+                     std::strerror(errno));
     }
-    const std::string_view chan = e.channel;
-    const int64_t utime = e.utime;
-    auto it = ids.find(chan);
-    if (it == ids.end()) {
-      channels_.emplace_back(chan);
-      it = ids.emplace(chan, static_cast<uint32_t>(channels_.size() - 1)).first;
+    if (r == 0) {   // the file shrank since it was opened: it ends here
+      file_bytes_ = read_bytes_;
+      break;
     }
-    if (!index_.empty() && utime < index_.back().utime) monotonic_ = false;
-    index_.push_back({utime, off, it->second, static_cast<uint32_t>(e.size)});
-    off += e.bytes;
+    end_ += static_cast<std::size_t>(r);
+    read_bytes_ += static_cast<uint64_t>(r);
+  }
+  return end_ - pos_ >= need;
+}
+
+uint32_t LogStream::channel_id(std::string_view name) {
+  // Logs have a few dozen channels at most: a scan beats hashing every event.
+  for (std::size_t i = 0; i < channels_.size(); ++i)
+    if (channels_[i] == name) return static_cast<uint32_t>(i);
+  channels_.emplace_back(name);
+  return static_cast<uint32_t>(channels_.size() - 1);
+}
+
+bool LogStream::next(EventView& ev) {
+  if (done_) return false;
+  // The format rules are parse_event's; this only refills until the event is
+  // whole or the file ends (then it is a cut-off last event). A refill that
+  // falls short is parsed once more: the bytes it added may show garbage.
+  ParsedEvent e;
+  for (bool more = true;;) {
+    e = parse_event(bytes() + pos_, end_ - pos_);
+    if (e.status != EventStatus::kIncomplete) break;
+    if (!more) {
+      tail_bytes_ = end_ - pos_;
+      done_ = true;
+      return false;
+    }
+    more = refill(e.bytes);
+  }
+  if (!e.ok()) return stop_at(event_error_text(e));
+  ev.eventnum = e.eventnum;
+  ev.utime = e.utime;
+  ev.channel_id = channel_id(e.channel);
+  ev.channel = e.channel;
+  ev.data = e.data;
+  ev.size = e.size;
+  ev.offset = consumed_;
+  pos_ += e.bytes;
+  consumed_ += e.bytes;
+  ++events_;
+  return true;
+}
+
+// ---- LogReader ----
+
+LogReader::LogReader(const std::filesystem::path& path) : LogReader(path, Options{}) {}
+
+LogReader::LogReader(const std::filesystem::path& path, Options options)
+    : file_(path, options.stop_at_corruption, LogStream::Mapped{}) {
+  EventView ev;
+  while (file_.next(ev)) {
+    if (!index_.empty() && ev.utime < index_.back().utime) monotonic_ = false;
+    index_.push_back({ev.utime, ev.offset, ev.channel_id, static_cast<uint32_t>(ev.size)});
   }
 }
 
 EventView LogReader::event(std::size_t i) const {
   const IndexEntry& e = index_.at(i);
-  const uint8_t* p = map_ + e.offset;
-  const std::string& chan = channels_[e.channel_id];
+  const uint8_t* p = file_.mapping() + e.offset;
+  const std::string& chan = file_.channels()[e.channel_id];
   EventView v;
-  v.eventnum = static_cast<int64_t>(be(p + 4, 8));
+  v.eventnum = static_cast<int64_t>(read_big_endian(p + 4, 8));
   v.utime = e.utime;
-  v.channel = chan;
+  v.channel_id = e.channel_id;
+  v.channel = std::string_view(reinterpret_cast<const char*>(p + kEventHeaderBytes), chan.size());
   v.data = p + kEventHeaderBytes + chan.size();
   v.size = e.size;
   v.offset = e.offset;

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   std::string log, out, impl = "legs", config_file = "config/tracker/nist.yaml", cell_file, background,
                         save_background, tracks = "TRACKS", occlusion = "OCCLUSION", log_level = "info";
   int frames = 25, occl_every = -1;
-  bool quiet = false, writer_thread = false, zero_time = false;
+  bool quiet = false, zero_time = false;
   app.add_option("LOG", log, "input LCM log")->required()->check(CLI::ExistingFile);
   app.add_option("-o,--output", out, "output LCM log (never overwritten)")->required();
   app.add_option("--impl", impl, "tracker implementation")->capture_default_str();
@@ -39,9 +39,6 @@ int main(int argc, char** argv) {
   app.add_option("--occlusion-every", occl_every,
                  "dynamic occlusion every N-th frame, 0 = off (default: the configuration's)")
       ->check(CLI::NonNegativeNumber);
-  app.add_flag("--writer-thread", writer_thread,
-               "write the output on a second thread (default: the reading and tracking thread writes each "
-               "chunk while it is in the cache, which was faster on a loaded 2-core machine)");
   app.add_flag("--zero-processing-time", zero_time,
                "write processing_time_us = 0 in the new TRACKS, so that two runs give byte-identical files "
                "(track_compare's processing-time percentiles are then 0)");
@@ -71,7 +68,6 @@ int main(int argc, char** argv) {
   opt.background_file = background;
   opt.background_frames = frames;
   opt.save_background = save_background;
-  opt.writer_thread = writer_thread;
   opt.zero_processing_time = zero_time;
   auto progress = [&](double f, const tools::RetrackStats& s) {
     if (quiet) return;
@@ -81,13 +77,15 @@ int main(int argc, char** argv) {
   };
   try {
     const auto s = tools::run_retrack(opt, progress);
+    if (s.input_tail_bytes > 0)
+      spdlog::warn("{}: last {} bytes are a cut-off event (ignored)", log, s.input_tail_bytes);
     std::fprintf(stderr,
                  "ssm_retrack: %s on %s: background %s\n"
                  "  %lld events in, %lld copied, %lld replaced; %lld scans (%lld undecodable)\n"
                  "  %lld track lists on %s (%lld degraded, %lld fault), %lld occlusion maps on %s\n"
                  "  %.2f s of log in %.3f s: %.0fx real time\n"
-                 "  time: background %.3f s, decode %.3f s, track %.3f s, waiting for the writer %.3f s, reading and the rest %.3f s\n"
-                 "  CPU: %.3f s reading and tracking (%.0fx real time), %.3f s writing\n"
+                 "  time: background %.3f s, decode %.3f s, track %.3f s, write %.3f s, reading and the rest %.3f s\n"
+                 "  CPU: %.3f s reading, writing and tracking (%.0fx real time)\n"
                  "  receive times stepping back (jitter, tolerated): %lld, largest %lld us\n",
                  impl.c_str(), log.c_str(), s.background_source.c_str(), static_cast<long long>(s.events_in),
                  static_cast<long long>(s.events_copied), static_cast<long long>(s.events_replaced),
@@ -95,7 +93,7 @@ int main(int argc, char** argv) {
                  static_cast<long long>(s.track_lists), tracks.c_str(), static_cast<long long>(s.degraded),
                  static_cast<long long>(s.faults), static_cast<long long>(s.occlusion_maps), occlusion.c_str(),
                  s.log_duration_s, s.wall_s, s.speed_x, s.background_s, s.decode_s, s.track_s,
-                 s.write_wait_s, s.other_s, s.main_cpu_s, s.speed_cpu_x, s.writer_cpu_s,
+                 s.write_s, s.other_s, s.main_cpu_s, s.speed_cpu_x,
                  static_cast<long long>(s.time_backsteps),
                  static_cast<long long>(s.max_backstep_us));
     return 0;

@@ -7,14 +7,14 @@
 #include <stdexcept>
 #include <vector>
 
-#include "event_log_sink.hpp"
 #include "implementations.hpp"
 #include "lcm_convert.hpp"
 #include "scan_decode.hpp"
 #include "ssm/common/cpu_clock.hpp"
-#include "ssm/core/tracking/background.hpp"
 #include "ssm/core/base/config.hpp"
-#include "log_stream.hpp"
+#include "ssm/core/tracking/background.hpp"
+#include "ssm/logger/log_reader.hpp"
+#include "ssm/logger/log_writer.hpp"
 #include "tracker_engine.hpp"
 
 namespace ssm::tools {
@@ -33,14 +33,14 @@ int scanner_of(const tracker::TrackerConfig& cfg, std::string_view channel) {
 // The nearest echo per beam over the first `frames` good scans of every scanner.
 core::Background background_from_log(const std::filesystem::path& file, const tracker::TrackerConfig& cfg,
                                       int frames, std::string& source) {
-  LogStream log(file);
+  logger::LogStream log(file);
   core::BackgroundRecorder rec(cfg.cell);
   std::map<std::string, core::TimeUs> last;
   std::vector<int> used(cfg.cell.scanners.size(), 0);
   core::TimeUs start_us = 0, first_us = 0, last_us = 0;
   int skipped = 0;
   std::vector<int> scanner;   // by channel id
-  StreamEvent ev;
+  logger::EventView ev;
   while (rec.min_frames() < frames && log.next(ev)) {
     if (log.events() == 1) start_us = ev.utime;
     if (ev.channel_id >= scanner.size()) scanner.push_back(scanner_of(cfg, ev.channel));
@@ -87,16 +87,16 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
     return std::chrono::duration<double>(Clock::now() - t0).count();
   };
   const auto wall0 = Clock::now();
-  const double cpu0 = cpu_s(common::process_cpu_us()), main0 = cpu_s(common::thread_cpu_us());
+  const double main0 = cpu_s(common::thread_cpu_us());
   RetrackStats st;
   tracker::TrackerConfig cfg = opt.config;
   cfg.impl = opt.impl;
   cfg.channels.tracks = opt.tracks_channel;
   cfg.channels.occlusion = opt.occlusion_channel;
 
-  // Declared before the sink: the sink's writer may point into its last chunk
-  // until the sink is gone.
-  LogStream log(opt.log);
+  // Declared before the writer: the writer borrows the events it copies from
+  // the stream's chunks until it has written them.
+  logger::LogStream log(opt.log);
   const auto bg0 = Clock::now();
   core::Background bg;
   if (!opt.background_file.empty()) {
@@ -111,14 +111,18 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
   engine.set_measure_processing_time(!opt.zero_processing_time);
   st.background_s = seconds_since(bg0);
 
-  EventLogSink::Options so;
-  so.writer_thread = opt.writer_thread;
-  EventLogSink out(opt.out, so);
+  // Written chunk by chunk (the stream's release hook), while the chunk is
+  // still in the cache: the buffer never fills first.
+  logger::LogWriter::Options wo;
+  wo.buffer_bytes = std::size_t{1} << 20;
+  logger::LogWriter out(opt.out, wo);
   try {
-    // Chunks of the input go to the sink with the events copied from them and
-    // come back once written.
-    log.set_hooks({[&] { return out.spare_buffer(); },
-                   [&](LogStream::Chunk&& c) { out.end_batch_with(std::move(c)); }});
+    const auto write_out = [&] {
+      const auto t0 = Clock::now();
+      out.flush();
+      st.write_s += seconds_since(t0);
+    };
+    log.on_chunk_release(write_out);
     tracker::EngineOutput produced;
     auto flush = [&](core::TimeUs t) {
       for (auto& m : produced.tracks) {
@@ -139,7 +143,7 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
     std::vector<int> action;
     const double file_bytes = std::max<double>(1.0, static_cast<double>(log.file_bytes()));
     ssm::laser_scan_t msg;
-    StreamEvent ev;
+    logger::EventView ev;
     core::TimeUs first = 0;
     ReceiveClock clock;
     while (log.next(ev)) {
@@ -168,8 +172,7 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
         ++st.events_replaced;
         continue;
       }
-      // In the chunk (as in the file) the payload follows the channel name.
-      out.copy(ev.channel, ev.utime, ev.data - ev.channel.size(), ev.size);
+      out.write_borrowed(ev.channel, ev.utime, ev.data, ev.size);
       ++st.events_copied;
       if (act >= 0) {
         ++st.scans;
@@ -187,9 +190,10 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
           flush(now);
         }
       }
-      if (progress && st.events_in % 1000 == 0) progress(static_cast<double>(log.bytes_read()) / file_bytes, st);
+      if (progress && st.events_in % 1000 == 0) progress(static_cast<double>(log.next_offset()) / file_bytes, st);
     }
     st.log_duration_s = core::us_to_s(clock.last_us() - first);
+    st.input_tail_bytes = log.truncated_tail_bytes();
     // The last frame may still be waiting for a scanner.
     const core::TimeUs end = clock.now_utime() + core::s_to_us(cfg.assembler.max_wait_s);
     engine.poll(end, produced);
@@ -198,18 +202,17 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
                           produced.tracks.end());
     flush(end);
     const auto fin0 = Clock::now();
-    out.finish();
-    st.write_wait_s = out.producer_wait_s() + seconds_since(fin0);
+    out.close();
+    st.write_s += seconds_since(fin0);
   } catch (...) {
-    // A half-written output is no re-tracked log: it goes (the sink created it).
+    // A half-written output is no re-tracked log: it goes (the writer created it).
     std::error_code ec;
     std::filesystem::remove(opt.out, ec);
     throw;
   }
   st.wall_s = seconds_since(wall0);
-  st.other_s = st.wall_s - st.background_s - st.decode_s - st.track_s - st.write_wait_s;
+  st.other_s = st.wall_s - st.background_s - st.decode_s - st.track_s - st.write_s;
   st.main_cpu_s = cpu_s(common::thread_cpu_us()) - main0;
-  st.writer_cpu_s = cpu_s(common::process_cpu_us()) - cpu0 - st.main_cpu_s;
   st.speed_cpu_x = st.main_cpu_s > 0 ? st.log_duration_s / st.main_cpu_s : 0.0;
   st.speed_x = st.wall_s > 0 ? st.log_duration_s / st.wall_s : 0.0;
   if (progress) progress(1.0, st);

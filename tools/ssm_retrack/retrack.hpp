@@ -28,7 +28,6 @@ struct RetrackOptions {
   std::filesystem::path background_file;     // empty: record from the log
   int background_frames = 25;                // scans per scanner when recording from the log
   std::filesystem::path save_background;     // optional: write the recorded background here
-  bool writer_thread = false;                // write the output on a second thread (measured slower here)
   bool zero_processing_time = false;         // processing_time_us = 0 (not measured): byte-identical output
 };
 
@@ -82,16 +81,17 @@ struct RetrackStats {
   double log_duration_s = 0.0;
   double wall_s = 0.0;
   double speed_x = 0.0;                      // log duration / wall time
+  std::uint64_t input_tail_bytes = 0;        // a cut-off last event of the input, ignored
   std::int64_t time_backsteps = 0;           // events earlier than the one before (jitter)
   std::int64_t max_backstep_us = 0;
   // Where the wall time went (seconds): the background (file or log), decoding
-  // scans, the tracker engine, waiting for the writer (queue full or final
-  // flush), and the rest (reading the log, queueing events, encoding the new messages).
-  double background_s = 0.0, decode_s = 0.0, track_s = 0.0, write_wait_s = 0.0, other_s = 0.0;
-  // CPU seconds of the reading and tracking thread and of the writer thread;
-  // log duration / main thread CPU: the speed without preemption by other
-  // processes (on a shared machine the wall-clock speed varies run to run).
-  double main_cpu_s = 0.0, writer_cpu_s = 0.0, speed_cpu_x = 0.0;
+  // scans, the tracker engine, writing the output (the write system calls),
+  // and the rest (reading the log, buffering events, encoding the new messages).
+  double background_s = 0.0, decode_s = 0.0, track_s = 0.0, write_s = 0.0, other_s = 0.0;
+  // CPU seconds of the run (one thread); log duration / CPU: the speed
+  // without preemption by other processes (on a shared machine the
+  // wall-clock speed varies run to run).
+  double main_cpu_s = 0.0, speed_cpu_x = 0.0;
   std::string background_source;             // what the background was made from
 };
 
@@ -99,8 +99,10 @@ struct RetrackStats {
 using RetrackProgress = std::function<void(double, const RetrackStats&)>;
 
 // Throws std::runtime_error / config::ConfigError on unusable input (unreadable
-// log, background that does not match, too few scans to record one, existing output,
-// receive times that go back by more than kMaxTimeBackstepUs).
+// or corrupt log: logger::LogError naming the file and byte offset; background
+// that does not match, too few scans to record one, existing output, receive
+// times that go back by more than kMaxTimeBackstepUs). A log cut off in its last
+// event (a crashed logger) is re-tracked up to its last whole event.
 RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progress = {});
 
 }  // namespace ssm::tools

@@ -1,20 +1,16 @@
 // ssm_retrack's output path: every input event is in the output, unchanged
-// and in order; the file is what logger::LogWriter (lcm::LogFile) would have
-// written; two runs give byte-identical files (with processing_time_us
-// zeroed), with or without the writer thread and whatever the batch size;
-// receive-time jitter is tolerated, a real jump back is not; the fast scan
-// decoder agrees with lcm-gen's.
+// and in order; the file is what lcm::LogFile would have written; two runs
+// give byte-identical files (with processing_time_us zeroed); receive-time
+// jitter is tolerated, a real jump back is not; the fast scan decoder agrees
+// with lcm-gen's.
 #include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <limits>
 
-#include <cstring>
-
-#include "event_log_sink.hpp"
-#include "log_stream.hpp"
 #include "retrack.hpp"
 #include "scan_decode.hpp"
 #include "ssm/ground_truth_t.hpp"
@@ -89,7 +85,7 @@ tools::RetrackOptions options(const fs::path& dir, const std::string& out) {
   return o;
 }
 
-TEST(RetrackOutput, EveryInputEventInOrderAndTheFileIsWhatLogWriterWrites) {
+TEST(RetrackOutput, EveryInputEventInOrderAndTheFileIsWhatLcmLogFileWrites) {
   const fs::path dir = scratch("copy");
   write_log(dir / "in.lcm");
   const auto st = tools::run_retrack(options(dir, "out.lcm"));
@@ -120,64 +116,38 @@ TEST(RetrackOutput, EveryInputEventInOrderAndTheFileIsWhatLogWriterWrites) {
     EXPECT_EQ(m.tracker_name, "legs");
     EXPECT_EQ(m.processing_time_us, 0);
   }
-  // Rewriting the output event by event through LogWriter gives the same bytes.
+  // Rewriting the output event by event through LCM's own writer gives the same bytes.
   {
-    logger::LogWriter w(dir / "rewritten.lcm");
+    lcm::LogFile w((dir / "rewritten.lcm").string(), "w");
     for (std::size_t i = 0; i < out.size(); ++i) {
       const auto e = out.event(i);
-      w.write(std::string(e.channel), e.utime, e.data, e.size);
+      lcm::LogEvent le;
+      le.eventnum = 0;
+      le.timestamp = e.utime;
+      le.channel = std::string(e.channel);
+      le.datalen = static_cast<int32_t>(e.size);
+      le.data = const_cast<uint8_t*>(e.data);
+      ASSERT_EQ(w.writeEvent(&le), 0);
     }
   }
   EXPECT_EQ(bytes_of(dir / "rewritten.lcm"), bytes_of(dir / "out.lcm"));
 }
 
-TEST(RetrackOutput, ByteIdenticalAcrossRunsThreadsAndBatchSizes) {
+TEST(RetrackOutput, ByteIdenticalAcrossRuns) {
   const fs::path dir = scratch("det");
   write_log(dir / "in.lcm");
   tools::run_retrack(options(dir, "a.lcm"));
   tools::run_retrack(options(dir, "b.lcm"));
-  auto threaded = options(dir, "c.lcm");
-  threaded.writer_thread = true;
-  tools::run_retrack(threaded);
   auto occl = options(dir, "d.lcm");
   occl.config.pipeline.occlusion_every_n_frames = 3;
   tools::run_retrack(occl);
   occl.out = dir / "e.lcm";
-  occl.writer_thread = true;
   tools::run_retrack(occl);
   const std::string a = bytes_of(dir / "a.lcm");
   EXPECT_GT(a.size(), 0u);
   EXPECT_EQ(a, bytes_of(dir / "b.lcm"));
-  EXPECT_EQ(a, bytes_of(dir / "c.lcm"));
   EXPECT_EQ(bytes_of(dir / "d.lcm"), bytes_of(dir / "e.lcm"));
   EXPECT_NE(a, bytes_of(dir / "d.lcm"));   // occlusion maps every 3rd frame only
-
-  // The sink alone: tiny batches and a queue of one (the producer waits for
-  // the writer all the time) give the same file as one big batch.
-  const logger::LogReader in(dir / "a.lcm");
-  for (const bool thread : {true, false}) {
-    tools::EventLogSink::Options so;
-    so.writer_thread = thread;
-    so.batch_bytes = 100;
-    so.max_queued_batches = 1;
-    const fs::path f = dir / (thread ? "sink_t.lcm" : "sink_s.lcm");
-    tools::EventLogSink s(f, so);
-    for (std::size_t i = 0; i < in.size(); ++i) {
-      const auto e = in.event(i);
-      if (e.channel == "GROUND_TRUTH") {   // re-encoded: the same bytes
-        ssm::ground_truth_t g;
-        ASSERT_GE(g.decode(e.data, 0, static_cast<int>(e.size)), 0);
-        s.write_message(e.channel, e.utime, g);
-      } else {
-        s.copy(e.channel, e.utime, e.data - e.channel.size(), e.size);
-      }
-    }
-    s.finish();
-    EXPECT_EQ(s.events(), in.size());
-    EXPECT_EQ(s.bytes(), in.file_bytes());
-    EXPECT_EQ(bytes_of(f), a) << (thread ? "writer thread" : "single thread");
-  }
-  EXPECT_THROW(tools::EventLogSink(dir / "a.lcm"), logger::WriteError);   // never overwrites
 }
 
 TEST(RetrackOutput, ReceiveTimeJitterIsToleratedAJumpBackIsNot) {
@@ -198,6 +168,37 @@ TEST(RetrackOutput, ReceiveTimeJitterIsToleratedAJumpBackIsNot) {
     EXPECT_NE(std::string(e.what()).find("earlier than the one before"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(dir2 / "out.lcm"));   // the half-written output is removed
+}
+
+TEST(RetrackOutput, ACutOffLogIsReTrackedToItsLastWholeEventACorruptOneIsRefused) {
+  const fs::path dir = scratch("cut");
+  write_log(dir / "in.lcm");
+  const std::string all = bytes_of(dir / "in.lcm");
+  const logger::LogReader in(dir / "in.lcm");
+  // A logger killed while writing the last event.
+  std::ofstream(dir / "cut.lcm", std::ios::binary) << all.substr(0, in.event(in.size() - 1).offset + 10);
+  auto o = options(dir, "from_cut.lcm");
+  o.log = dir / "cut.lcm";
+  const auto st = tools::run_retrack(o);
+  EXPECT_EQ(st.events_in, static_cast<std::int64_t>(in.size()) - 1);
+  EXPECT_EQ(st.input_tail_bytes, 10u);
+  EXPECT_EQ(st.track_lists, 75);
+
+  // A bad magic after the background's scans: the reader's error, no output left behind.
+  std::string bad = all;
+  const uint64_t at = in.event(500).offset;
+  bad[at] = static_cast<char>(bad[at] ^ 0x55);
+  std::ofstream(dir / "bad.lcm", std::ios::binary) << bad;
+  o.log = dir / "bad.lcm";
+  o.out = dir / "from_bad.lcm";
+  try {
+    tools::run_retrack(o);
+    FAIL() << "a corrupt log was re-tracked";
+  } catch (const logger::LogError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "bad.lcm").string() + ": bad event magic 0xb8a1da01 at byte offset " +
+                                         std::to_string(at) + " (corrupt event after 500 good events)");
+  }
+  EXPECT_FALSE(fs::exists(dir / "from_bad.lcm"));
 }
 
 TEST(ScanDecode, AgreesWithLcmGenAndRejectsWhatItRejects) {
@@ -244,78 +245,6 @@ TEST(ScanDecode, AgreesWithLcmGenAndRejectsWhatItRejects) {
   const std::size_t trailer = 4 + neg.sender.size() + 1 + 8 + 8 + 32;
   for (std::size_t i = 0; i < 4; ++i) nb[nb.size() - trailer - 4 + i] = 0xff;
   EXPECT_EQ(tools::decode_scan(nb.data(), nb.size(), fast), -1);
-}
-
-}  // namespace
-
-namespace {
-
-// LogStream against LogReader: the same events with the smallest chunks
-// (events cross chunk boundaries, one is larger than a chunk), the same
-// errors for corrupt files, a cut-off last event ignored.
-TEST(LogStream, SameEventsAsLogReaderAcrossChunksAndTheSameChecks) {
-  const fs::path dir = scratch("stream");
-  {
-    logger::LogWriter w(dir / "in.lcm");
-    std::vector<uint8_t> big(10000);
-    for (std::size_t i = 0; i < big.size(); ++i) big[i] = static_cast<uint8_t>(i);
-    for (int k = 0; k < 300; ++k)
-      w.write(k % 3 ? "A" : "CHANNEL_B", kT0 + k, big.data(), k == 150 ? big.size() : static_cast<std::size_t>(k * 7 % 900));
-  }
-  const logger::LogReader ref(dir / "in.lcm");
-  std::size_t chunks = 0;
-  tools::LogStream s(dir / "in.lcm", {}, 4096);
-  s.set_hooks({[] { return tools::LogStream::Chunk{}; }, [&](tools::LogStream::Chunk&&) { ++chunks; }});
-  tools::StreamEvent ev;
-  std::size_t i = 0;
-  while (s.next(ev)) {
-    ASSERT_LT(i, ref.size());
-    const auto r = ref.event(i++);
-    EXPECT_EQ(ev.channel, r.channel);
-    EXPECT_EQ(ev.utime, r.utime);
-    EXPECT_EQ(ev.offset, r.offset);
-    ASSERT_EQ(ev.size, r.size);
-    EXPECT_EQ(0, std::memcmp(ev.data, r.data, r.size)) << i;
-    EXPECT_EQ(s.channels()[ev.channel_id], r.channel);
-  }
-  EXPECT_EQ(i, ref.size());
-  EXPECT_EQ(s.bytes_read(), ref.file_bytes());
-  EXPECT_EQ(s.tail_bytes(), 0u);
-  EXPECT_GT(chunks, ref.file_bytes() / 10000);
-
-  // Cut mid-event: the whole events are read, the tail is counted.
-  const std::string all = bytes_of(dir / "in.lcm");
-  const auto cut_at = static_cast<std::size_t>(ref.event(200).offset + 30);
-  std::ofstream(dir / "cut.lcm", std::ios::binary) << all.substr(0, cut_at);
-  tools::LogStream c(dir / "cut.lcm", {}, 4096);
-  std::size_t n = 0;
-  while (c.next(ev)) ++n;
-  EXPECT_EQ(n, 200u);
-  EXPECT_EQ(c.tail_bytes(), 30u);
-
-  // Garbage in the middle and a file that is no log: LogReader's error.
-  std::string bad = all;
-  bad[static_cast<std::size_t>(ref.event(100).offset)] ^= 0x55;
-  std::ofstream(dir / "bad.lcm", std::ios::binary) << bad;
-  std::ofstream(dir / "text.lcm", std::ios::binary) << "hello";
-  for (const char* f : {"bad.lcm", "text.lcm"}) {
-    std::string want, got;
-    try {
-      logger::LogReader r(dir / f);
-    } catch (const logger::LogError& e) {
-      want = e.what();
-    }
-    try {
-      tools::LogStream x(dir / f, {}, 4096);
-      while (x.next(ev)) {
-      }
-    } catch (const logger::LogError& e) {
-      got = e.what();
-    }
-    EXPECT_FALSE(want.empty()) << f;
-    EXPECT_EQ(got, want) << f;
-  }
-  EXPECT_THROW(tools::LogStream(dir / "missing.lcm"), logger::LogError);
 }
 
 }  // namespace

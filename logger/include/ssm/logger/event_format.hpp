@@ -1,9 +1,9 @@
 #pragma once
 // The LCM event-log format (what lcm-logger and lcm::LogFile write) and the
 // one place its rules are checked: parse_event() validates the event at a
-// buffer position, for whole-file readers (LogReader, memory-mapped) and
-// chunked ones (ssm_retrack's LogStream) alike. It neither copies nor
-// allocates; only describing an error builds a string.
+// buffer position, for LogStream (log_reader.hpp: read in chunks, or the
+// whole file mapped for LogReader's index). It neither copies nor allocates;
+// only describing an error builds a string. LogWriter writes this format.
 //
 // On disk, per event (all integers big-endian):
 //   magic u32 = 0xEDA1DA01, eventnum i64, utime i64, channel length i32,
