@@ -9,7 +9,7 @@
 # core/CMakeLists.txt, never an accident.
 
 include(${CMAKE_CURRENT_LIST_DIR}/CoreIncludes.cmake)
-set(SSM_CORE_DOMAINS "" CACHE INTERNAL "")
+set_property(GLOBAL PROPERTY SSM_CORE_DOMAINS "")
 
 function(ssm_core_domain name)
   cmake_parse_arguments(arg "" "" "DEPENDS" ${ARGN})
@@ -23,14 +23,15 @@ function(ssm_core_domain name)
   endforeach()
   set_target_properties(ssm_core_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON
     SSM_DOMAIN_DEPENDS "${arg_DEPENDS}")
-  set(SSM_CORE_DOMAINS ${SSM_CORE_DOMAINS} ${name} CACHE INTERNAL "")
+  set_property(GLOBAL APPEND PROPERTY SSM_CORE_DOMAINS ${name})
 endfunction()
 
 function(ssm_core_check_domains)
   set(dir ${CMAKE_CURRENT_SOURCE_DIR})
   set(problems "")
   set(spec "")
-  foreach(name IN LISTS SSM_CORE_DOMAINS)
+  get_property(domains GLOBAL PROPERTY SSM_CORE_DOMAINS)
+  foreach(name IN LISTS domains)
     get_target_property(allowed ssm_core_${name} SSM_DOMAIN_DEPENDS)
     if(NOT allowed)
       set(allowed "")
@@ -53,7 +54,8 @@ function(ssm_core_check_domains)
   # Includes: only headers of declared domains.
   ssm_core_include_problems(${dir} "${spec}" include_problems)
   list(APPEND problems ${include_problems})
-  set(SSM_CORE_DOMAIN_SPEC "${spec}" CACHE INTERNAL "")
+  # For the test that the check works (tests/core/domain_check_test.sh).
+  set_property(GLOBAL PROPERTY SSM_CORE_DOMAIN_SPEC "${spec}")
   if(problems)
     list(JOIN problems "\n  " text)
     message(FATAL_ERROR "core domain dependencies broken:\n  ${text}\n"

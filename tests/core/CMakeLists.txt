@@ -9,6 +9,7 @@ include(GoogleTest)
 gtest_discover_tests(core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The domain check itself: passes on the tree, fails on a forged dependency.
+get_property(domain_spec GLOBAL PROPERTY SSM_CORE_DOMAIN_SPEC)
 string(REPLACE ";" " " domain_spec "${domain_spec}")
 add_test(NAME core_domain_check
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/domain_check_test.sh ${CMAKE_SOURCE_DIR} "${domain_spec}")
