@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "ssm/health_t.hpp"
+
 namespace ssm::tracker {
 
 core::Scan to_scan(const ssm::laser_scan_t& m) {
@@ -71,8 +73,8 @@ ssm::track_list_t to_track_list(const TrackListHeader& h, const core::Frame* fra
   m.utime = h.utime;
   m.tracker_name = h.tracker_name;
   m.seq = h.seq;
-  m.status = h.status;
-  m.status_text = h.status_text;
+  m.status = to_lcm(h.status.status);
+  m.status_text = h.status.text;
   if (frame)
     for (const auto& scan : frame->scans)
       if (scan) {
@@ -83,6 +85,24 @@ ssm::track_list_t to_track_list(const TrackListHeader& h, const core::Frame* fra
   for (const auto& t : tracks) m.tracks.push_back(to_track_msg(t, h.utime));
   m.ntracks = static_cast<int32_t>(m.tracks.size());
   return m;
+}
+
+int8_t to_lcm(core::TrackListStatus s) {
+  switch (s) {
+    case core::TrackListStatus::kOk: return ssm::track_list_t::STATUS_OK;
+    case core::TrackListStatus::kDegraded: return ssm::track_list_t::STATUS_DEGRADED;
+    case core::TrackListStatus::kFault: break;
+  }
+  return ssm::track_list_t::STATUS_FAULT;
+}
+
+int8_t to_health_level(core::TrackListStatus s) {
+  switch (s) {
+    case core::TrackListStatus::kOk: return ssm::health_t::LEVEL_OK;
+    case core::TrackListStatus::kDegraded: return ssm::health_t::LEVEL_WARN;
+    case core::TrackListStatus::kFault: break;
+  }
+  return ssm::health_t::LEVEL_ERROR;
 }
 
 ssm::occlusion_map_t to_occlusion_map(core::TimeUs utime, const std::string& tracker_name,

@@ -7,6 +7,7 @@
 #include "ssm/core/tracking/frame_assembler.hpp"
 #include "ssm/core/cell/scan.hpp"
 #include "ssm/core/tracking/track_manager.hpp"
+#include "ssm/core/tracking/tracker_status.hpp"
 #include "ssm/laser_scan_t.hpp"
 #include "ssm/occlusion_map_t.hpp"
 #include "ssm/track_list_t.hpp"
@@ -31,14 +32,17 @@ struct TrackListHeader {
   core::TimeUs utime = 0;     // the frame's stamp, or now for a FAULT list without a frame
   std::string tracker_name;
   int32_t seq = 0;
-  int8_t status = ssm::track_list_t::STATUS_OK;
-  std::string status_text;
+  core::StatusVerdict status;  // status and status_text
 };
 
 // The one place a track_list_t is built (the trailer is the signer's): the
 // frame's scans (none when `frame` is null) and `tracks` aged at h.utime.
 ssm::track_list_t to_track_list(const TrackListHeader& h, const core::Frame* frame,
                                 const std::vector<core::Track>& tracks);
+
+// track_list_t.STATUS_* and the HEALTH level of a status (OK, WARN, ERROR).
+int8_t to_lcm(core::TrackListStatus s);
+int8_t to_health_level(core::TrackListStatus s);
 
 // The one place an occlusion_map_t is built.
 ssm::occlusion_map_t to_occlusion_map(core::TimeUs utime, const std::string& tracker_name,
