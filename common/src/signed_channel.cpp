@@ -18,8 +18,7 @@ SignedInput::SignedInput(std::string channel, InputAuth auth, HealthReporter* he
 bool SignedInput::finish(const core::ChannelVerdict& v, const std::string& claimed_sender, core::TimeUs now_mono) {
   if (v.accepted) return true;
   if (health_) health_->count(prefix_ + "rejected_" + core::to_string(v.rejection));
-  if (!last_log_mono_ || now_mono - *last_log_mono_ >= 1'000'000) {
-    last_log_mono_ = now_mono;
+  if (log_limit_.allow(now_mono)) {
     spdlog::warn("rogue message on {} rejected ({}): claimed sender '{}': {} ({} rejected on {} so far)", channel_,
                  core::to_string(v.rejection), claimed_sender, v.detail, verifier_.rejected_total(), channel_);
   }

@@ -27,6 +27,7 @@
 #include "ssm/common/health.hpp"
 #include "ssm/core/base/channel_auth.hpp"
 #include "ssm/core/base/clock_skew.hpp"
+#include "ssm/core/base/log_rate_limit.hpp"
 #include "ssm/core/base/message_auth.hpp"
 
 namespace ssm::common {
@@ -150,7 +151,7 @@ class SignedInput {
   std::string prefix_;
   core::ChannelVerifier verifier_;
   core::ClockSkewEstimator skew_;
-  std::optional<core::TimeUs> last_log_mono_;
+  core::LogRateLimit log_limit_;  // one "rogue" line a second for this channel
 };
 
 }  // namespace ssm::common
