@@ -1,6 +1,9 @@
 // ssm_monitor --config FILE [--mode static|dynamic|directional] [--tracks-channel CH]
+// ssm_monitor --print-schema
 // Speed and separation monitoring (SPEC section 7). See README.md.
 #include <spdlog/spdlog.h>
+
+#include <iostream>
 
 #include "ssm/common/process.hpp"
 #include "ssm/common/process_memory.hpp"
@@ -12,10 +15,17 @@ int main(int argc, char** argv) {
                "HMAC-signed SSM_COMMAND on every change and as a heartbeat, SSM_STATUS and HEALTH.\n"
                "Research tool, not a certified safety device."};
   std::string config_file, mode, tracks_channel;
+  app.add_flag_callback(
+      "--print-schema",
+      [] {
+        std::cout << ssm::monitor::monitor_settings_schema();
+        throw CLI::Success();
+      },
+      "print the configuration schema (the table in ssm_monitor/README.md) and exit");
   app.add_option("--config", config_file, "ssm_monitor YAML configuration (schema in ssm_monitor/README.md)")
       ->required();
   app.add_option("--mode", mode, "separation mode, overrides the config's mode")
-      ->check(CLI::IsMember({"static", "dynamic", "directional"}));
+      ->check(CLI::IsMember(ssm::core::kSeparationModeNames.names()));
   app.add_option("--tracks-channel", tracks_channel,
                  "channel of the tracks to monitor (overrides channels.tracks, default TRACKS)");
   ssm::common::CommonOptions opts;

@@ -21,9 +21,9 @@ MonitorApp::MonitorApp(lcm::LCM& lcm, const common::Clock& clock, MonitorSetting
       // continues above every seq it sent before (it sends far fewer than 1e6
       // commands per second), so the bridge's replay check never refuses it.
       signer_(s_.sender, s_.key, clock_.now_utime()),
-      tracks_in_(s_.channels.tracks, s_.tracks_auth, &health_, "tracks_"),
-      robot_in_(s_.channels.robot_circles, s_.robot_auth, &health_, "robot_"),
-      occlusion_in_(s_.channels.occlusion, s_.occlusion_auth, &health_, "occlusion_") {
+      tracks_(s_.channels.tracks, s_.tracks_auth, &health_, "tracks"),
+      robot_(s_.channels.robot_circles, s_.robot_auth, &health_, "robot"),
+      occlusion_(s_.channels.occlusion, s_.occlusion_auth, &health_, "occlusion") {
   subscriptions_.push_back(lcm_.subscribe(s_.channels.tracks, &MonitorApp::on_tracks, this));
   subscriptions_.push_back(lcm_.subscribe(s_.channels.robot_circles, &MonitorApp::on_robot, this));
   if (core::needs_occlusion(s_.decision))
@@ -32,7 +32,7 @@ MonitorApp::MonitorApp(lcm::LCM& lcm, const common::Clock& clock, MonitorSetting
                "(policy {}), sender '{}', heartbeat {} ms",
                core::to_string(s_.decision.mode), s_.channels.tracks, s_.tracks_auth.sender,
                s_.channels.robot_circles, s_.robot_auth.sender, s_.channels.occlusion, s_.occlusion_auth.sender,
-               core::to_string(s_.decision.occlusion_policy), s_.sender, s_.heartbeat_period_us / 1000);
+               core::to_string(s_.decision.occlusion_policy), s_.sender, s_.heartbeat_period_us() / 1000);
   decide_now("init");
 }
 
@@ -51,13 +51,13 @@ void MonitorApp::spin_once(int max_wait_ms) {
 }
 
 int MonitorApp::wait_ms(TimeUs now_mono, int max_wait_ms) const {
-  TimeUs next = std::min(last_decision_mono_ + s_.decision_period_us, next_heartbeat_mono_);
+  TimeUs next = std::min(last_decision_mono_ + s_.decision_period_us(), next_heartbeat_mono_);
   const TimeUs wait_us = std::clamp<TimeUs>(next - now_mono, 0, static_cast<TimeUs>(max_wait_ms) * 1000);
   return static_cast<int>((wait_us + 999) / 1000);
 }
 
 void MonitorApp::tick() {
-  if (clock_.now_mono() - last_decision_mono_ >= s_.decision_period_us) decide_now("timer");
+  if (clock_.now_mono() - last_decision_mono_ >= s_.decision_period_us()) decide_now("timer");
   const TimeUs now = clock_.now_mono();
   if (last_tick_mono_ != 0) tick_gap_max_us_ = std::max(tick_gap_max_us_, now - last_tick_mono_);
   last_tick_mono_ = now;
@@ -69,24 +69,7 @@ void MonitorApp::tick() {
   update_health(now);
 }
 
-bool MonitorApp::log_allowed(const std::string& key, TimeUs now_mono) {
-  auto [it, inserted] = last_log_mono_.try_emplace(key, now_mono);
-  if (inserted) return true;
-  if (now_mono - it->second < 1'000'000) return false;
-  it->second = now_mono;
-  return true;
-}
-
 // ---------------------------------------------------------------- inputs
-
-namespace {
-
-template <typename Msg>
-bool decode(const lcm::ReceiveBuffer* rbuf, Msg& msg) {
-  return msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) >= 0;
-}
-
-}  // namespace
 
 template <typename Msg>
 std::optional<core::TimeUs> MonitorApp::admit(common::SignedInput& in, const lcm::ReceiveBuffer* rbuf,
@@ -102,65 +85,34 @@ std::optional<core::TimeUs> MonitorApp::admit(common::SignedInput& in, const lcm
   return now_mono - age_at_arrival_us;
 }
 
+template <typename Msg, typename Input>
+void MonitorApp::on_input(const lcm::ReceiveBuffer* rbuf, const std::string& channel, Slot<Input>& slot) {
+  Msg msg;
+  if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
+    health_.count("decode_errors");
+    if (log_limit_.allow(slot.name, clock_.now_mono()))
+      spdlog::warn("{}: cannot decode {} ({} bytes): ignored, the held {} age", channel, Msg::getTypeName(),
+                   rbuf->data_size, slot.name);
+    return;
+  }
+  health_.count(slot.received);
+  const auto mono_utime = admit(slot.in, rbuf, msg);
+  if (!mono_utime) return;
+  if (!slot.latest.offer(*mono_utime, [&] { return from_lcm(msg); })) {
+    health_.count(slot.out_of_order);
+    return;
+  }
+  decide_now(slot.name.c_str());
+}
+
 void MonitorApp::on_tracks(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  ssm::track_list_t msg;
-  if (!decode(rbuf, msg)) {
-    health_.count("decode_errors");
-    if (log_allowed("decode_tracks", clock_.now_mono()))
-      spdlog::warn("{}: cannot decode track_list_t ({} bytes): ignored, the old tracks age", channel,
-                   rbuf->data_size);
-    return;
-  }
-  health_.count("tracks_received");
-  const auto mono_utime = admit(tracks_in_, rbuf, msg);
-  if (!mono_utime) return;
-  if (tracks_ && *mono_utime < tracks_->utime) {
-    health_.count("tracks_out_of_order");
-    return;  // keep the newer frame; an old one must not make the data look fresher or different
-  }
-  tracks_ = from_lcm(msg);
-  tracks_->utime = *mono_utime;
-  decide_now("tracks");
+  on_input<ssm::track_list_t>(rbuf, channel, tracks_);
 }
-
 void MonitorApp::on_robot(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  ssm::robot_circles_t msg;
-  if (!decode(rbuf, msg)) {
-    health_.count("decode_errors");
-    if (log_allowed("decode_robot", clock_.now_mono()))
-      spdlog::warn("{}: cannot decode robot_circles_t ({} bytes): ignored", channel, rbuf->data_size);
-    return;
-  }
-  health_.count("robot_received");
-  const auto mono_utime = admit(robot_in_, rbuf, msg);
-  if (!mono_utime) return;
-  if (robot_ && *mono_utime < robot_->utime) {
-    health_.count("robot_out_of_order");
-    return;
-  }
-  robot_ = from_lcm(msg);
-  robot_->utime = *mono_utime;
-  decide_now("robot");
+  on_input<ssm::robot_circles_t>(rbuf, channel, robot_);
 }
-
 void MonitorApp::on_occlusion(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  ssm::occlusion_map_t msg;
-  if (!decode(rbuf, msg)) {
-    health_.count("decode_errors");
-    if (log_allowed("decode_occlusion", clock_.now_mono()))
-      spdlog::warn("{}: cannot decode occlusion_map_t ({} bytes): ignored", channel, rbuf->data_size);
-    return;
-  }
-  health_.count("occlusion_received");
-  const auto mono_utime = admit(occlusion_in_, rbuf, msg);
-  if (!mono_utime) return;
-  if (occlusion_ && *mono_utime < occlusion_->utime) {
-    health_.count("occlusion_out_of_order");
-    return;
-  }
-  occlusion_ = from_lcm(msg);
-  occlusion_->utime = *mono_utime;
-  decide_now("occlusion");
+  on_input<ssm::occlusion_map_t>(rbuf, channel, occlusion_);
 }
 
 // ---------------------------------------------------------------- decision and outputs
@@ -170,9 +122,9 @@ void MonitorApp::collect_channel_faults(TimeUs now_mono) {
   rogue_inputs_.clear();
   rogue_input_count_ = 0;
   const core::DurationUs hold_us = core::s_to_us(s_.decision.hold_time_s);
-  common::SignedInput* inputs[] = {&tracks_in_, &robot_in_, &occlusion_in_};
+  common::SignedInput* inputs[] = {&tracks_.in, &robot_.in, &occlusion_.in};
   for (common::SignedInput* in : inputs) {
-    if (in == &occlusion_in_ && !core::needs_occlusion(s_.decision)) continue;
+    if (in == &occlusion_.in && !core::needs_occlusion(s_.decision)) continue;
     if (in->rogue(now_mono, hold_us)) {
       channel_faults_.push_back(in->rogue_reason());
       rogue_inputs_ += (rogue_inputs_.empty() ? "" : ",") + in->channel();
@@ -186,8 +138,8 @@ void MonitorApp::collect_channel_faults(TimeUs now_mono) {
 void MonitorApp::decide_now(const char* trigger) {
   const TimeUs now = clock_.now_mono();
   collect_channel_faults(now);
-  const core::MonitorInputs in{tracks_ ? &*tracks_ : nullptr, robot_ ? &*robot_ : nullptr,
-                               occlusion_ ? &*occlusion_ : nullptr, channel_faults_};
+  const core::MonitorInputs in{tracks_.latest.get(), robot_.latest.get(), occlusion_.latest.get(),
+                               channel_faults_};
   const auto t0 = std::chrono::steady_clock::now();
   state_ = core::decide(s_.decision, in, now, state_, decision_);
   const auto ns =
@@ -211,7 +163,7 @@ void MonitorApp::decide_now(const char* trigger) {
   }
   if (changed) {
     spdlog::info("ssm_monitor: {} ({}: {})", core::to_string(decision_.command.op), trigger, decision_.reason);
-  } else if (decision_.failsafe && decision_.reason != last_reason_logged_ && log_allowed("failsafe", now)) {
+  } else if (decision_.failsafe && decision_.reason != last_reason_logged_ && log_limit_.allow("failsafe", now)) {
     spdlog::warn("ssm_monitor: {}", decision_.reason);
     last_reason_logged_ = decision_.reason;
   }
@@ -234,7 +186,7 @@ void MonitorApp::publish_command(TimeUs now_utime, TimeUs now_mono) {
   command_sent_ = true;
   ++commands_published_;
   health_.count("commands_published");
-  next_heartbeat_mono_ = now_mono + s_.heartbeat_period_us;
+  next_heartbeat_mono_ = now_mono + s_.heartbeat_period_us();
 }
 
 void MonitorApp::publish_shutdown_stop() {
@@ -246,9 +198,9 @@ void MonitorApp::publish_shutdown_stop() {
 }
 
 void MonitorApp::update_health(TimeUs now) {
-  tracks_in_.report(health_, now);
-  robot_in_.report(health_, now);
-  if (core::needs_occlusion(s_.decision)) occlusion_in_.report(health_, now);
+  tracks_.in.report(health_, now);
+  robot_.in.report(health_, now);
+  if (core::needs_occlusion(s_.decision)) occlusion_.in.report(health_, now);
   health_.set("rogue_inputs", static_cast<double>(rogue_input_count_));
   const auto& a = decision_.ages;
   health_.set("tracks_age_s", a.tracks_s);

@@ -7,7 +7,6 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,7 +14,9 @@
 #include "ssm/common/clock.hpp"
 #include "ssm/common/health.hpp"
 #include "ssm/common/signed_channel.hpp"
+#include "ssm/core/base/log_rate_limit.hpp"
 #include "ssm/core/safety/command_gate.hpp"
+#include "ssm/core/safety/latest_input.hpp"
 #include "ssm/core/safety/monitor_decision.hpp"
 #include "ssm_monitor/monitor_settings.hpp"
 
@@ -50,9 +51,25 @@ class MonitorApp {
 
  private:
   using TimeUs = core::TimeUs;
+  // One input channel: its verifier and the newest accepted data.
+  template <class Input>
+  struct Slot {
+    // `name` e.g. "tracks": HEALTH tracks_received, tracks_out_of_order, tracks_rejected_<reason>.
+    Slot(const std::string& channel, const common::InputAuth& auth, common::HealthReporter* health,
+         const std::string& name)
+        : in(channel, auth, health, name + "_"), name(name), received(name + "_received"),
+          out_of_order(name + "_out_of_order") {}
+    common::SignedInput in;
+    core::LatestInput<Input> latest;  // utime on the monotonic timeline
+    std::string name, received, out_of_order;
+  };
   void on_tracks(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void on_robot(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void on_occlusion(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  // Decodes, authenticates and keeps a message unless it is older than the
+  // one held (counted), then decides.
+  template <typename Msg, typename Input>
+  void on_input(const lcm::ReceiveBuffer* rbuf, const std::string& channel, Slot<Input>& slot);
   // Authenticates a decoded input; on acceptance returns its utime on the
   // monotonic timeline (docs/time.md). A rejection decides at once (STOP).
   template <typename Msg>
@@ -65,7 +82,6 @@ class MonitorApp {
   void publish_command(TimeUs now_utime, TimeUs now_mono);
   void update_health(TimeUs now_mono);
   int wait_ms(TimeUs now_mono, int max_wait_ms) const;
-  bool log_allowed(const std::string& key, TimeUs now_mono);
 
   lcm::LCM& lcm_;
   const common::Clock& clock_;
@@ -73,14 +89,12 @@ class MonitorApp {
   common::HealthReporter health_;
   std::vector<lcm::Subscription*> subscriptions_;
   common::MessageSigner signer_;
-  common::SignedInput tracks_in_, robot_in_, occlusion_in_;
+  Slot<core::TracksInput> tracks_;
+  Slot<core::RobotInput> robot_;
+  Slot<core::OcclusionInput> occlusion_;
   std::vector<std::string> channel_faults_;
   std::string rogue_inputs_;
   int rogue_input_count_ = 0;
-
-  std::optional<core::TracksInput> tracks_;
-  std::optional<core::RobotInput> robot_;
-  std::optional<core::OcclusionInput> occlusion_;
 
   core::MonitorState state_;
   core::Decision decision_;
@@ -96,7 +110,7 @@ class MonitorApp {
   TimeUs last_tick_mono_ = 0;
   core::DurationUs tick_gap_max_us_ = 0;        // longest time between loop turns (HEALTH)
   core::DurationUs heartbeat_late_max_us_ = 0;  // heartbeat published this late at most (HEALTH)
-  std::map<std::string, TimeUs> last_log_mono_;
+  core::LogRateLimit log_limit_;                // decode errors, repeated fail-safe reasons
 };
 
 }  // namespace ssm::monitor

@@ -1,5 +1,5 @@
 // The ssm_monitor configuration: the shipped NIST file loads; problems are
-// listed by key path.
+// listed by key path; the README's schema is the one the tables generate.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -20,7 +20,14 @@ TEST(MonitorSettings, ShippedNistConfigLoads) {
   EXPECT_DOUBLE_EQ(s.decision.c_r_m, 0.25);
   EXPECT_EQ(s.decision.occlusion_policy, core::OcclusionPolicy::kSlow);
   EXPECT_EQ(s.sender, "ssm_monitor");
-  EXPECT_EQ(s.heartbeat_period_us, 50'000);
+  EXPECT_EQ(s.heartbeat_period_us(), 50'000);
+  EXPECT_EQ(s.decision_period_us(), 10'000);
+  // auth's window reaches every input.
+  EXPECT_EQ(s.tracks_auth.max_age_us, 2'000'000);
+  EXPECT_EQ(s.robot_auth.max_future_us, 200'000);
+  EXPECT_EQ(s.occlusion_auth.max_clock_skew_us, 50'000);
+  EXPECT_EQ(s.tracks_auth.skew_window_us, 2'000'000);  // the default
+  EXPECT_EQ(s.robot_auth.sender, "robot_bridge");
   EXPECT_EQ(s.channels.tracks, "TRACKS");
   EXPECT_EQ(s.key_file.filename(), "demo_cell.key");
   EXPECT_NE(s.key, core::AuthKey{});
@@ -72,6 +79,48 @@ TEST(MonitorSettings, ProtectedAreaMustBeConvex) {
                  "protected_area: [[-2.25, -4.5], [2.25, -4.5], [0.0, 0.0], [2.25, 4.5], [-2.25, 4.5]]");
   const std::string why = problems_of(dented, file);
   EXPECT_NE(why.find("ssm_monitor.protected_area: must be convex"), std::string::npos) << why;
+}
+
+// The process keys' problems by key path, with the decision's in the same mapping.
+TEST(MonitorSettings, ProcessKeysAreCheckedByTheirTables) {
+  std::string text;
+  {
+    std::ifstream in(kSource / "config/ssm_monitor/nist.yaml");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto file = kSource / "config/ssm_monitor/nist.yaml";
+  std::string bad = text;
+  bad.replace(bad.find("health_rate_hz: 2"), 17, "health_rate_hz: 20");
+  bad.replace(bad.find("max_age_s: 2.0"), 14, "max_age_s: 0.0");
+  bad.replace(bad.find("command: SSM_COMMAND"), 20, "command: ''");
+  bad.replace(bad.find("    occlusion: {sender: tracker"), 4, "    #");
+  const std::string why = problems_of(bad, file);
+  EXPECT_NE(why.find("ssm_monitor.health_rate_hz: must be in [1.000000, 10.000000], got 20.000000"),
+            std::string::npos)
+      << why;
+  EXPECT_NE(why.find("ssm_monitor.auth.max_age_s: must be in [0.010000, 3600.000000], got 0.000000"),
+            std::string::npos)
+      << why;
+  EXPECT_NE(why.find("ssm_monitor.channels.command: must not be empty"), std::string::npos) << why;
+  // Occlusion policy `slow` needs the occlusion input.
+  EXPECT_NE(why.find("ssm_monitor.inputs.occlusion: missing (required section)"), std::string::npos) << why;
+  // ... `ignore` does not.
+  std::string ignore = text;
+  ignore.replace(ignore.find("    occlusion: {sender: tracker"), 4, "    #");
+  ignore.replace(ignore.find("policy: slow"), 12, "policy: ignore");
+  EXPECT_EQ(problems_of(ignore, file), "");
+}
+
+// ssm_monitor/README.md holds the schema the tables generate (ssm_monitor
+// --print-schema): rebuild it from there when this fails.
+TEST(MonitorSettings, TheReadmeSchemaIsTheGeneratedOne) {
+  std::ifstream in(kSource / "ssm_monitor/README.md");
+  const std::string readme((std::istreambuf_iterator<char>(in)), {});
+  const std::string begin = "<!-- BEGIN ssm_monitor --print-schema -->\n", end = "<!-- END ssm_monitor --print-schema -->";
+  const auto b = readme.find(begin), e = readme.find(end);
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), monitor_settings_schema());
 }
 
 TEST(MonitorSettings, MissingFileIsAClearError) {

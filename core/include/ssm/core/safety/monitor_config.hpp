@@ -1,24 +1,39 @@
 #pragma once
-// Configuration of the SSM monitor (ssm_monitor/README.md has the schema with
-// units and defaults). Every key is validated at start-up; problems are listed
-// by key path. Only the decision parameters live here; the process adds its own
-// keys (channels, key file, rates) in ssm_monitor/.
+// Configuration of the SSM monitor's decision. Each section is one table
+// (monitor_config_table()): the reading with every problem by key path, the
+// unknown-key check, validate() and the schema in ssm_monitor/README.md all
+// come from it. Only the decision keys live here; the process adds its own
+// (channels, key file, rates) in ssm_monitor/.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "ssm/core/base/config.hpp"
-#include "ssm/core/safety/danger_index.hpp"
+#include "ssm/core/base/enum_names.hpp"
 #include "ssm/core/base/geometry.hpp"
+#include "ssm/core/safety/danger_index.hpp"
+
+namespace ssm::config {
+template <class T>
+class Table;
+}  // namespace ssm::config
 
 namespace ssm::core::inline safety {
 
 enum class SeparationMode { kStatic = 0, kDynamic = 1, kDirectional = 2 };  // = ssm_status_t.MODE_*
 enum class OcclusionPolicy { kIgnore, kSlow, kStop };
 
-const char* to_string(SeparationMode m);
-std::optional<SeparationMode> parse_mode(const std::string& s);
-const char* to_string(OcclusionPolicy p);
+// The one place the names are spelled (config, --mode, logs, schema).
+inline constexpr EnumNames<SeparationMode, 3> kSeparationModeNames{{{{SeparationMode::kStatic, "static"},
+                                                                    {SeparationMode::kDynamic, "dynamic"},
+                                                                    {SeparationMode::kDirectional, "directional"}}}};
+inline constexpr EnumNames<OcclusionPolicy, 3> kOcclusionPolicyNames{{{{OcclusionPolicy::kIgnore, "ignore"},
+                                                                      {OcclusionPolicy::kSlow, "slow"},
+                                                                      {OcclusionPolicy::kStop, "stop"}}}};
+
+inline const char* to_string(SeparationMode m) { return kSeparationModeNames.name(m).data(); }
+inline std::optional<SeparationMode> parse_mode(const std::string& s) { return kSeparationModeNames.parse(s); }
+inline const char* to_string(OcclusionPolicy p) { return kOcclusionPolicyNames.name(p).data(); }
 
 struct DangerIndexConfig {
   bool enabled = false;
@@ -55,14 +70,13 @@ struct MonitorConfig {
   DangerIndexConfig danger;
 };
 
-// Reads the decision keys of a monitor mapping (see the README); unknown keys
-// are not rejected here because the process adds its own to the same mapping.
-MonitorConfig read_monitor_config(const config::Reader& r);
-// The decision keys, for the process's reject_unknown list.
-const std::vector<std::string>& monitor_config_keys();
+// The decision keys (ssm/core/base/config_table.hpp). The process reads them
+// with its own keys in one mapping (Table::inline_keys).
+const std::shared_ptr<const config::Table<MonitorConfig>>& monitor_config_table();
 
-// Semantic checks (also run by the decision on every call, so that an invalid
-// config that reached it still yields STOP). Empty when valid.
+// The table's rules on a config in hand (the decision runs this on every call,
+// so that an invalid config that reached it still yields STOP): every problem
+// as "key: what", "; "-joined; empty when valid.
 std::string validate(const MonitorConfig& c);
 
 }  // namespace ssm::core::safety
