@@ -11,9 +11,10 @@ namespace ssm::monitor {
 namespace {
 
 const std::filesystem::path kSource = SSM_SOURCE_DIR;
+const std::filesystem::path kNist = kSource / "config/ssm_monitor/nist.yaml";
 
 TEST(MonitorSettings, ShippedNistConfigLoads) {
-  const MonitorSettings s = load_monitor_settings(kSource / "config/ssm_monitor/nist.yaml");
+  const MonitorSettings s = load_monitor_settings(kNist);
   EXPECT_DOUBLE_EQ(s.decision.t_r_s, 0.41);
   EXPECT_DOUBLE_EQ(s.decision.a_m_s2, 5.0);
   EXPECT_DOUBLE_EQ(s.decision.c_h_m, 0.9);
@@ -34,7 +35,12 @@ TEST(MonitorSettings, ShippedNistConfigLoads) {
   EXPECT_TRUE(core::validate(s.decision).empty());
 }
 
-std::string problems_of(const std::string& yaml, const std::filesystem::path& file) {
+std::string nist_text() {
+  std::ifstream in(kNist);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::string problems_of(const std::string& yaml, const std::filesystem::path& file = kNist) {
   try {
     read_monitor_settings(YAML::Load(yaml), file);
   } catch (const config::ConfigError& e) {
@@ -44,20 +50,15 @@ std::string problems_of(const std::string& yaml, const std::filesystem::path& fi
 }
 
 TEST(MonitorSettings, ProblemsAreListedByKeyPath) {
-  std::string text;
-  {
-    std::ifstream in(kSource / "config/ssm_monitor/nist.yaml");
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  const auto file = kSource / "config/ssm_monitor/nist.yaml";
-  ASSERT_EQ(problems_of(text, file), "");
+  const std::string text = nist_text();
+  ASSERT_EQ(problems_of(text), "");
   // A typo, a negative value, a missing key file and a bad heartbeat at once.
   std::string bad = text;
   bad.replace(bad.find("hold_time_s: 1.0"), 16, "hold_tme_s: 1.0");
   bad.replace(bad.find("a_m_s2: 5.0"), 11, "a_m_s2: -5.0");
   bad.replace(bad.find("../keys/demo_cell.key"), 21, "../keys/missing.key");
   bad.replace(bad.find("heartbeat_hz: 20"), 16, "heartbeat_hz: 2");
-  const std::string why = problems_of(bad, file);
+  const std::string why = problems_of(bad);
   EXPECT_NE(why.find("ssm_monitor.hold_tme_s: unknown key"), std::string::npos) << why;
   EXPECT_NE(why.find("ssm_monitor.hold_time_s"), std::string::npos) << why;
   EXPECT_NE(why.find("ssm_monitor.a_m_s2"), std::string::npos) << why;
@@ -66,35 +67,25 @@ TEST(MonitorSettings, ProblemsAreListedByKeyPath) {
 }
 
 TEST(MonitorSettings, ProtectedAreaMustBeConvex) {
-  std::string text;
-  {
-    std::ifstream in(kSource / "config/ssm_monitor/nist.yaml");
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  const auto file = kSource / "config/ssm_monitor/nist.yaml";
+  const std::string text = nist_text();
   const std::string area = "protected_area: [[-2.25, -4.5], [2.25, -4.5], [2.25, 4.5], [-2.25, 4.5]]";
   ASSERT_NE(text.find(area), std::string::npos);
   std::string dented = text;
   dented.replace(dented.find(area), area.size(),
                  "protected_area: [[-2.25, -4.5], [2.25, -4.5], [0.0, 0.0], [2.25, 4.5], [-2.25, 4.5]]");
-  const std::string why = problems_of(dented, file);
+  const std::string why = problems_of(dented);
   EXPECT_NE(why.find("ssm_monitor.protected_area: must be convex"), std::string::npos) << why;
 }
 
 // The process keys' problems by key path, with the decision's in the same mapping.
 TEST(MonitorSettings, ProcessKeysAreCheckedByTheirTables) {
-  std::string text;
-  {
-    std::ifstream in(kSource / "config/ssm_monitor/nist.yaml");
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
-  const auto file = kSource / "config/ssm_monitor/nist.yaml";
+  const std::string text = nist_text();
   std::string bad = text;
   bad.replace(bad.find("health_rate_hz: 2"), 17, "health_rate_hz: 20");
   bad.replace(bad.find("max_age_s: 2.0"), 14, "max_age_s: 0.0");
   bad.replace(bad.find("command: SSM_COMMAND"), 20, "command: ''");
   bad.replace(bad.find("    occlusion: {sender: tracker"), 4, "    #");
-  const std::string why = problems_of(bad, file);
+  const std::string why = problems_of(bad);
   EXPECT_NE(why.find("ssm_monitor.health_rate_hz: must be in [1.000000, 10.000000], got 20.000000"),
             std::string::npos)
       << why;
@@ -108,7 +99,7 @@ TEST(MonitorSettings, ProcessKeysAreCheckedByTheirTables) {
   std::string ignore = text;
   ignore.replace(ignore.find("    occlusion: {sender: tracker"), 4, "    #");
   ignore.replace(ignore.find("policy: slow"), 12, "policy: ignore");
-  EXPECT_EQ(problems_of(ignore, file), "");
+  EXPECT_EQ(problems_of(ignore), "");
 }
 
 // ssm_monitor/README.md holds the schema the tables generate (ssm_monitor
