@@ -4,6 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
+#include <string_view>
+#include <utility>
 
 #include "ssm_monitor/monitor_settings.hpp"
 
@@ -40,6 +43,17 @@ std::string nist_text() {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+// The shipped file's text with each `from` replaced by its `to` (each must be in it).
+std::string nist_with(std::initializer_list<std::pair<std::string_view, std::string_view>> edits) {
+  std::string text = nist_text();
+  for (const auto& [from, to] : edits) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
 std::string problems_of(const std::string& yaml, const std::filesystem::path& file = kNist) {
   try {
     read_monitor_settings(YAML::Load(yaml), file);
@@ -50,15 +64,12 @@ std::string problems_of(const std::string& yaml, const std::filesystem::path& fi
 }
 
 TEST(MonitorSettings, ProblemsAreListedByKeyPath) {
-  const std::string text = nist_text();
-  ASSERT_EQ(problems_of(text), "");
+  ASSERT_EQ(problems_of(nist_text()), "");
   // A typo, a negative value, a missing key file and a bad heartbeat at once.
-  std::string bad = text;
-  bad.replace(bad.find("hold_time_s: 1.0"), 16, "hold_tme_s: 1.0");
-  bad.replace(bad.find("a_m_s2: 5.0"), 11, "a_m_s2: -5.0");
-  bad.replace(bad.find("../keys/demo_cell.key"), 21, "../keys/missing.key");
-  bad.replace(bad.find("heartbeat_hz: 20"), 16, "heartbeat_hz: 2");
-  const std::string why = problems_of(bad);
+  const std::string why = problems_of(nist_with({{"hold_time_s: 1.0", "hold_tme_s: 1.0"},
+                                                 {"a_m_s2: 5.0", "a_m_s2: -5.0"},
+                                                 {"../keys/demo_cell.key", "../keys/missing.key"},
+                                                 {"heartbeat_hz: 20", "heartbeat_hz: 2"}}));
   EXPECT_NE(why.find("ssm_monitor.hold_tme_s: unknown key"), std::string::npos) << why;
   EXPECT_NE(why.find("ssm_monitor.hold_time_s"), std::string::npos) << why;
   EXPECT_NE(why.find("ssm_monitor.a_m_s2"), std::string::npos) << why;
@@ -67,25 +78,18 @@ TEST(MonitorSettings, ProblemsAreListedByKeyPath) {
 }
 
 TEST(MonitorSettings, ProtectedAreaMustBeConvex) {
-  const std::string text = nist_text();
-  const std::string area = "protected_area: [[-2.25, -4.5], [2.25, -4.5], [2.25, 4.5], [-2.25, 4.5]]";
-  ASSERT_NE(text.find(area), std::string::npos);
-  std::string dented = text;
-  dented.replace(dented.find(area), area.size(),
-                 "protected_area: [[-2.25, -4.5], [2.25, -4.5], [0.0, 0.0], [2.25, 4.5], [-2.25, 4.5]]");
-  const std::string why = problems_of(dented);
+  const std::string why =
+      problems_of(nist_with({{"protected_area: [[-2.25, -4.5], [2.25, -4.5], [2.25, 4.5], [-2.25, 4.5]]",
+                              "protected_area: [[-2.25, -4.5], [2.25, -4.5], [0.0, 0.0], [2.25, 4.5], [-2.25, 4.5]]"}}));
   EXPECT_NE(why.find("ssm_monitor.protected_area: must be convex"), std::string::npos) << why;
 }
 
 // The process keys' problems by key path, with the decision's in the same mapping.
 TEST(MonitorSettings, ProcessKeysAreCheckedByTheirTables) {
-  const std::string text = nist_text();
-  std::string bad = text;
-  bad.replace(bad.find("health_rate_hz: 2"), 17, "health_rate_hz: 20");
-  bad.replace(bad.find("max_age_s: 2.0"), 14, "max_age_s: 0.0");
-  bad.replace(bad.find("command: SSM_COMMAND"), 20, "command: ''");
-  bad.replace(bad.find("    occlusion: {sender: tracker"), 4, "    #");
-  const std::string why = problems_of(bad);
+  const std::string why = problems_of(nist_with({{"health_rate_hz: 2", "health_rate_hz: 20"},
+                                                 {"max_age_s: 2.0", "max_age_s: 0.0"},
+                                                 {"command: SSM_COMMAND", "command: ''"},
+                                                 {"    occlusion: {sender", "    # occlusion: {sender"}}));
   EXPECT_NE(why.find("ssm_monitor.health_rate_hz: must be in [1.000000, 10.000000], got 20.000000"),
             std::string::npos)
       << why;
@@ -96,9 +100,8 @@ TEST(MonitorSettings, ProcessKeysAreCheckedByTheirTables) {
   // Occlusion policy `slow` needs the occlusion input.
   EXPECT_NE(why.find("ssm_monitor.inputs.occlusion: missing (required section)"), std::string::npos) << why;
   // ... `ignore` does not.
-  std::string ignore = text;
-  ignore.replace(ignore.find("    occlusion: {sender: tracker"), 4, "    #");
-  ignore.replace(ignore.find("policy: slow"), 12, "policy: ignore");
+  const std::string ignore =
+      nist_with({{"    occlusion: {sender", "    # occlusion: {sender"}, {"policy: slow", "policy: ignore"}});
   EXPECT_EQ(problems_of(ignore), "");
 }
 
