@@ -52,11 +52,6 @@ std::string read_some(common::TcpConnection& c, int timeout_ms, bool* eof = null
   return got;
 }
 
-void send_enable(common::TcpConnection& c) {
-  ASSERT_TRUE(c.send("\x02sEN LMDscandata 1\x03").ok());
-  ASSERT_TRUE(c.drain(500).ok());
-}
-
 // Lets the server accept and read what the client sent.
 void service_for(ScannerServer& s, int rounds = 20) {
   for (int i = 0; i < rounds; ++i) {
@@ -65,18 +60,26 @@ void service_for(ScannerServer& s, int rounds = 20) {
   }
 }
 
+// The server's only client, which has asked for scans and read the answer.
+common::TcpConnection streaming_client(ScannerServer& server, int port) {
+  common::TcpStatus st;
+  common::TcpConnection c = connect_to(port, &st);
+  EXPECT_TRUE(st.ok()) << st.error;
+  service_for(server);
+  EXPECT_EQ(server.client_count(), 1u);
+  EXPECT_TRUE(c.send("\x02sEN LMDscandata 1\x03").ok());
+  EXPECT_TRUE(c.drain(500).ok());
+  service_for(server);
+  EXPECT_EQ(read_some(c, 500), "\x02sEA LMDscandata 1\x03");
+  return c;
+}
+
 TEST(ScannerServer, StreamsAfterEnableAndUnplugClosesThePortUntilPluggedBackIn) {
   const int port = test_port();
   ScannerServer server(scanner(port), "127.0.0.1", 1, 0.0, 0.0);
   const auto empty_scene = [](double) { return core::Scene{}; };
-  common::TcpStatus st;
-  common::TcpConnection c = connect_to(port, &st);
-  ASSERT_TRUE(st.ok()) << st.error;
-  service_for(server);
-  ASSERT_EQ(server.client_count(), 1u);
-  send_enable(c);
-  service_for(server);
-  EXPECT_EQ(read_some(c, 500), "\x02sEA LMDscandata 1\x03");
+  common::TcpConnection c = streaming_client(server, port);
+  ASSERT_TRUE(c.connected());
   server.update(0.0, empty_scene);   // the scan at t = 0, latency 0: sent now
   const std::string telegram = read_some(c, 500);
   EXPECT_EQ(telegram.rfind("\x02sSN LMDscandata", 0), 0u) << telegram.substr(0, 30);
@@ -88,6 +91,7 @@ TEST(ScannerServer, StreamsAfterEnableAndUnplugClosesThePortUntilPluggedBackIn) 
   bool eof = false;
   for (int i = 0; i < 50 && !eof; ++i) read_some(c, 100, &eof);   // drain, then EOF
   EXPECT_TRUE(eof) << "the client did not see its connection close";
+  common::TcpStatus st;
   connect_to(port, &st);
   EXPECT_EQ(st.error, "127.0.0.1:" + std::to_string(port) + ": connect: Connection refused");
   server.update(0.04, empty_scene);   // measured while unplugged: lost, no crash
@@ -107,13 +111,7 @@ TEST(ScannerServer, MeasuresAheadAndSendsAtTheScanInstantPlusLatency) {
   cfg.latency_s = 0.0;
   ScannerServer server(cfg, "127.0.0.1", 1, 0.0, 0.0);
   const auto empty_scene = [](double) { return core::Scene{}; };
-  common::TcpStatus st;
-  common::TcpConnection c = connect_to(port, &st);
-  ASSERT_TRUE(st.ok()) << st.error;
-  service_for(server);
-  send_enable(c);
-  service_for(server);
-  EXPECT_EQ(read_some(c, 500), "\x02sEA LMDscandata 1\x03");
+  common::TcpConnection c = streaming_client(server, port);
   server.update(0.0, empty_scene);
   EXPECT_EQ(server.stats().telegrams_sent, 1u);
   EXPECT_NE(read_some(c, 500), "");
@@ -141,12 +139,7 @@ TEST(ScannerServer, AClientThatStopsReadingIsDroppedNotWaitedFor) {
   core::ScannerConfig cfg = scanner(port);
   ScannerServer server(cfg, "127.0.0.1", 1, 0.0, 0.0);
   const auto empty_scene = [](double) { return core::Scene{}; };
-  common::TcpStatus st;
-  common::TcpConnection c = connect_to(port, &st);
-  ASSERT_TRUE(st.ok()) << st.error;
-  service_for(server);
-  send_enable(c);
-  service_for(server);
+  common::TcpConnection c = streaming_client(server, port);
   ASSERT_EQ(server.client_count(), 1u);
   const std::size_t telegram_bytes = server.make_telegram(0.0, core::Scene{}).size();
   // Never more than queue + kernel buffers (a few MiB on loopback) of telegrams.
