@@ -9,8 +9,8 @@
 
 #include "implementations.hpp"
 #include "lcm_convert.hpp"
+#include "scan_decode.hpp"
 #include "ssm/common/cpu_clock.hpp"
-#include "ssm/laser_scan_t.hpp"
 #include "ssm/core/base/config.hpp"
 #include "ssm/core/tracking/background.hpp"
 #include "ssm/logger/log_reader.hpp"
@@ -22,17 +22,6 @@ namespace ssm::tools {
 namespace {
 
 double cpu_s(std::int64_t cpu_us) { return 1e-6 * static_cast<double>(cpu_us); }
-
-// lcm-gen's decode. It throws (std::length_error, std::bad_alloc) instead of
-// failing on a negative array or string length: a malformed scan is counted,
-// never fatal.
-bool decode_scan(const logger::EventView& ev, ssm::laser_scan_t& m) {
-  try {
-    return m.decode(ev.data, 0, static_cast<int>(ev.size)) >= 0;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
 
 // Scanner index by scan channel, -1 for other channels.
 int scanner_of(const tracker::TrackerConfig& cfg, std::string_view channel) {
@@ -58,7 +47,7 @@ core::Background background_from_log(const std::filesystem::path& file, const tr
     const int i = scanner[ev.channel_id];
     if (i < 0 || used[i] >= frames) continue;
     ssm::laser_scan_t m;
-    if (!decode_scan(ev, m)) {
+    if (decode_scan(ev.data, ev.size, m) < 0) {
       ++skipped;
       continue;
     }
@@ -188,7 +177,7 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
       if (act >= 0) {
         ++st.scans;
         const auto t0 = Clock::now();
-        const bool ok = decode_scan(ev, msg);
+        const bool ok = decode_scan(ev.data, ev.size, msg) >= 0;
         const auto t1 = Clock::now();
         st.decode_s += std::chrono::duration<double>(t1 - t0).count();
         const std::string& ch = log.channels()[ev.channel_id];

@@ -2,15 +2,18 @@
 // and in order; the file is what lcm::LogFile would have written; two runs
 // give byte-identical files (with processing_time_us zeroed); receive-time
 // jitter is tolerated, a real jump back is not; a cut-off log is re-tracked,
-// a corrupt one refused; undecodable scans are counted.
+// a corrupt one refused; undecodable scans are counted; the fast scan decoder
+// agrees with lcm-gen's.
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 
 #include "retrack.hpp"
+#include "scan_decode.hpp"
 #include "ssm/ground_truth_t.hpp"
 #include "ssm/logger/log_reader.hpp"
 #include "ssm/logger/log_writer.hpp"
@@ -200,7 +203,7 @@ TEST(RetrackOutput, ACutOffLogIsReTrackedToItsLastWholeEventACorruptOneIsRefused
 }
 
 // A scan that does not decode is counted and copied, never fatal: a cut-off
-// payload (lcm-gen's decode fails) and a negative array length (it throws).
+// payload and a negative array length (lcm-gen's decode would throw).
 TEST(RetrackOutput, UndecodableScansAreCountedAndCopied) {
   const fs::path dir = scratch("undecodable");
   write_log(dir / "in.lcm");
@@ -244,6 +247,52 @@ TEST(RetrackOutput, UndecodableScansAreCountedAndCopied) {
     for (const auto& b : bad) found += p == b;
   }
   EXPECT_EQ(found, 3u);
+}
+
+TEST(ScanDecode, AgreesWithLcmGenAndRejectsWhatItRejects) {
+  const auto cfg = test::nist_config();
+  core::SynthScene people;
+  core::add_person(people, {0.5, 1.0}, 0.0);
+  ssm::laser_scan_t m = test::scan_msg(cfg.cell, cfg.cell.scanners[0], people, kT0, 7);
+  m.nintensities = 3;
+  m.intensities = {1.5f, -2.0f, 1e30f};
+  m.ranges_m[5] = std::numeric_limits<float>::quiet_NaN();
+  std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
+  ASSERT_EQ(m.encode(b.data(), 0, static_cast<int>(b.size())), static_cast<int>(b.size()));
+
+  ssm::laser_scan_t ref, fast;
+  ASSERT_EQ(ref.decode(b.data(), 0, static_cast<int>(b.size())), static_cast<int>(b.size()));
+  ASSERT_EQ(tools::decode_scan(b.data(), b.size(), fast), static_cast<int>(b.size()));
+  // Encoded again, both are the original bytes (NaN payloads included).
+  std::vector<uint8_t> rb(b.size()), fb(b.size());
+  ref.encode(rb.data(), 0, static_cast<int>(rb.size()));
+  fast.encode(fb.data(), 0, static_cast<int>(fb.size()));
+  EXPECT_EQ(fb, b);
+  EXPECT_EQ(rb, b);
+  EXPECT_EQ(fast.scanner_id, m.scanner_id);
+  EXPECT_EQ(fast.seq, 7);
+  EXPECT_EQ(fast.utime, kT0);
+
+  // Every truncation fails, as lcm-gen's does.
+  for (std::size_t n = 0; n < b.size(); n += (n < 200 ? 1 : 97)) {
+    ssm::laser_scan_t x;
+    EXPECT_LT(ref.decode(b.data(), 0, static_cast<int>(n)), 0) << n;
+    EXPECT_EQ(tools::decode_scan(b.data(), n, x), -1) << n;
+  }
+  // Another type's hash, a negative array length.
+  auto other = b;
+  other[0] ^= 1;
+  EXPECT_EQ(tools::decode_scan(other.data(), other.size(), fast), -1);
+  ssm::laser_scan_t neg = m;
+  neg.nintensities = 0;
+  neg.intensities.clear();
+  std::vector<uint8_t> nb(static_cast<std::size_t>(neg.getEncodedSize()));
+  neg.encode(nb.data(), 0, static_cast<int>(nb.size()));
+  // nintensities (= -1) sits just before the trailer: sender (int32 length + bytes + NUL),
+  // sender_seq, sent_utime, auth_tag[32].
+  const std::size_t trailer = 4 + neg.sender.size() + 1 + 8 + 8 + 32;
+  for (std::size_t i = 0; i < 4; ++i) nb[nb.size() - trailer - 4 + i] = 0xff;
+  EXPECT_EQ(tools::decode_scan(nb.data(), nb.size(), fast), -1);
 }
 
 }  // namespace
