@@ -91,8 +91,8 @@ void MonitorApp::on_input(const lcm::ReceiveBuffer* rbuf, const std::string& cha
   if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
     health_.count("decode_errors");
     if (log_limit_.allow(slot.name, clock_.now_mono()))
-      spdlog::warn("{}: cannot decode {} ({} bytes): ignored, the held {} age", channel, Msg::getTypeName(),
-                   rbuf->data_size, slot.name);
+      spdlog::warn("{}: cannot decode {} ({} bytes): ignored, the held data ages", channel, Msg::getTypeName(),
+                   rbuf->data_size);
     return;
   }
   health_.count(slot.received);
