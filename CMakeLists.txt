@@ -30,6 +30,7 @@ endif()
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)   # every JSON output (docs/json.md)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 # OpenSSL computes the message tags: its SHA-256 uses the CPU's SHA extensions
 # (about 5x libsodium's portable code on a 1081-beam scan; bench/auth).

@@ -18,7 +18,7 @@ add_library(ssm_logio STATIC
   src/event_format.cpp src/log_reader.cpp src/log_writer.cpp src/log_select.cpp src/channel_filter.cpp
   src/lcm_types.cpp src/log_tools.cpp src/log_verify.cpp src/event_queue.cpp src/lcm_url.cpp ${embedded_cpp})
 target_include_directories(ssm_logio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ssm_logio PUBLIC ssm_core ssm_lcm_wire PkgConfig::LCM Threads::Threads PRIVATE ssm_warnings)
+target_link_libraries(ssm_logio PUBLIC ssm_core ssm_lcm_wire PkgConfig::LCM Threads::Threads PRIVATE ssm_json ssm_warnings)
 
 # The recorder and replayer apps (they publish HEALTH and re-sign, so they need ssm_common).
 add_library(ssm_logger_apps STATIC src/recorder.cpp src/replayer.cpp src/resign.cpp)

@@ -1,6 +1,7 @@
 #include "e2e_report.hpp"
 
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,39 +55,33 @@ void section(std::ostream& out, const std::string& title, const std::string& out
       << "; TRACKS logged after the monitor had decided on it: " << st.logger_late << '\n';
 }
 
-void json_stats(common::JsonWriter& j, const Stats& s) {
-  j.begin_object().key("n").value(s.n).key("p50_us").value(s.p50_us).key("p90_us").value(s.p90_us);
-  j.key("p99_us").value(s.p99_us).key("max_us").value(s.max_us).key("min_us").value(s.min_us);
-  j.key("mean_us").fixed(s.mean_us, 1).end_object();
+common::Json json_stats(const Stats& s) {
+  return {{"n", s.n},           {"p50_us", s.p50_us}, {"p90_us", s.p90_us}, {"p99_us", s.p99_us},
+          {"max_us", s.max_us}, {"min_us", s.min_us}, {"mean_us", s.mean_us}};
 }
 
-void json_section(common::JsonWriter& j, const std::vector<LatencySample>& samples, std::int64_t target_us) {
+common::Json json_section(const std::vector<LatencySample>& samples, std::int64_t target_us) {
   const StageStats st = stage_stats(samples);
-  j.begin_object().key("n").value(std::uint64_t{samples.size()}).key("stages").begin_object();
-  const std::pair<const char*, const Stats*> stages[] = {{"total", &st.total},
-                                                         {"driver", &st.driver},
-                                                         {"tracker", &st.tracker},
-                                                         {"monitor", &st.monitor},
-                                                         {"tracker_cpu", &st.tracker_cpu},
-                                                         {"monitor_wait", &st.monitor_wait},
-                                                         {"from_oldest_scan", &st.from_oldest},
-                                                         {"to_decision", &st.to_decision},
-                                                         {"total_complete_frames", &st.total_complete},
-                                                         {"total_no_stall", &st.total_no_stall}};
-  for (const auto& [name, s] : stages) {
-    j.key(name);
-    json_stats(j, *s);
-  }
-  j.end_object();
-  j.key("share").begin_object().key("driver").fixed(st.driver_share, 4);
-  j.key("tracker").fixed(st.tracker_share, 4).key("monitor").fixed(st.monitor_share, 4).end_object();
-  j.key("incomplete").value(st.incomplete).key("stalled").value(st.stalled).key("logger_late").value(st.logger_late);
-  j.key("p99_meets_target");
-  if (samples.empty())
-    j.null();
-  else
-    j.value(st.total.p99_us <= target_us);
-  j.end_object();
+  const common::Json stages = {{"total", json_stats(st.total)},
+                               {"driver", json_stats(st.driver)},
+                               {"tracker", json_stats(st.tracker)},
+                               {"monitor", json_stats(st.monitor)},
+                               {"tracker_cpu", json_stats(st.tracker_cpu)},
+                               {"monitor_wait", json_stats(st.monitor_wait)},
+                               {"from_oldest_scan", json_stats(st.from_oldest)},
+                               {"to_decision", json_stats(st.to_decision)},
+                               {"total_complete_frames", json_stats(st.total_complete)},
+                               {"total_no_stall", json_stats(st.total_no_stall)}};
+  const common::Json share = {
+      {"driver", st.driver_share}, {"tracker", st.tracker_share}, {"monitor", st.monitor_share}};
+  return {{"n", samples.size()},
+          {"stages", stages},
+          {"share", share},
+          {"incomplete", st.incomplete},
+          {"stalled", st.stalled},
+          {"logger_late", st.logger_late},
+          {"p99_meets_target",
+           samples.empty() ? std::optional<bool>() : std::optional<bool>(st.total.p99_us <= target_us)}};
 }
 
 }  // namespace
@@ -125,29 +120,30 @@ void write_table(std::ostream& out, const ReportInfo& info, const Analysis& a) {
 
 void write_json(std::ostream& out, const ReportInfo& info, const Analysis& a) {
   const Counts& c = a.counts;
-  // Compact: the header, the counts and each section on a line of its own.
-  common::JsonWriter j(common::JsonWriter::Layout::kInline);
-  j.begin_object().key("log").value(info.log_path).key("duration_s").fixed(info.duration_s, 3);
-  j.key("events").value(info.events).key("decode_errors").value(info.decode_errors);
-  j.key("target_p99_us").value(info.target_p99_us);
-  j.line_break().key("counts").begin_object();
-  j.key("commands").value(c.commands).key("other_senders").value(c.other_senders).key("changes").value(c.changes);
-  j.key("from_scan").value(c.from_scan).key("not_from_scan").value(c.not_from_scan);
-  j.key("no_status").value(c.no_status).key("unmatched").value(c.unmatched).key("frames").value(c.frames);
-  j.key("frames_decided").value(c.frames_decided).key("scanners").value(c.scanners);
-  j.key("warmup_s").value(info.warmup_s).key("warmup_decisions").value(c.warmup_decisions);
-  j.key("warmup_commands").value(c.warmup_commands).key("stalls");
-  if (info.stall_probe)
-    j.value(info.stalls);
-  else
-    j.null();
-  j.key("stall_max_us").value(info.stall_max_us).end_object();
-  j.line_break().key("commands");
-  json_section(j, a.commands, info.target_p99_us);
-  j.line_break().key("decisions");
-  json_section(j, a.decisions, info.target_p99_us);
-  j.end_object();
-  out << j.str() << '\n';
+  const common::Json counts = {{"commands", c.commands},
+                               {"other_senders", c.other_senders},
+                               {"changes", c.changes},
+                               {"from_scan", c.from_scan},
+                               {"not_from_scan", c.not_from_scan},
+                               {"no_status", c.no_status},
+                               {"unmatched", c.unmatched},
+                               {"frames", c.frames},
+                               {"frames_decided", c.frames_decided},
+                               {"scanners", c.scanners},
+                               {"warmup_s", info.warmup_s},
+                               {"warmup_decisions", c.warmup_decisions},
+                               {"warmup_commands", c.warmup_commands},
+                               {"stalls", info.stall_probe ? std::optional<int>(info.stalls) : std::nullopt},
+                               {"stall_max_us", info.stall_max_us}};
+  const common::Json j = {{"log", info.log_path},
+                          {"duration_s", info.duration_s},
+                          {"events", info.events},
+                          {"decode_errors", info.decode_errors},
+                          {"target_p99_us", info.target_p99_us},
+                          {"counts", counts},
+                          {"commands", json_section(a.commands, info.target_p99_us)},
+                          {"decisions", json_section(a.decisions, info.target_p99_us)}};
+  out << common::json_text(j, common::JsonLayout::kIndented) << '\n';
 }
 
 void write_csv(std::ostream& out, const Analysis& a) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "ssm/common/json_writer.hpp"
 #include "ssm/logger/lcm_json.hpp"
 #include "ssm/logger/lcm_types.hpp"
 #include "ssm/logger/log_writer.hpp"
@@ -80,37 +81,28 @@ void print_info(std::ostream& out, const LogInfo& info) {
 }
 
 std::string dump_event_json(const logger::lcm_schema::Registry& types, const EventView& ev, bool* ok) {
-  std::string out = "{\"channel\":";
-  json::append_string(out, ev.channel);
-  out += ",\"utime\":" + std::to_string(ev.utime) + ",\"type\":";
+  common::Json out = {{"channel", std::string(ev.channel)}, {"utime", ev.utime}};
   const auto fp = json::read_fingerprint(ev.data, ev.size);
   const logger::lcm_schema::Struct* s = fp ? types.find_by_fingerprint(*fp) : nullptr;
   std::string error;
   if (s) {
     try {
-      const json::Decoded d = json::decode(types, *s, ev.data, ev.size);
-      json::append_string(out, s->full_name());
-      out += ",\"msg\":" + d.json;
-      if (d.consumed != ev.size) out += ",\"trailing_bytes\":" + std::to_string(ev.size - d.consumed);
-      out += '}';
+      json::Decoded d = json::decode(types, *s, ev.data, ev.size);
+      out["type"] = s->full_name();
+      out["msg"] = std::move(d.msg);
+      if (d.consumed != ev.size) out["trailing_bytes"] = ev.size - d.consumed;
       if (ok) *ok = d.consumed == ev.size;
-      return out;
+      return common::json_text(out, common::JsonLayout::kCompact);
     } catch (const json::DecodeError& e) {
       error = e.what();
     }
-    json::append_string(out, s->full_name());
-  } else {
-    out += "null";
   }
-  out += ",\"size\":" + std::to_string(ev.size) + ",\"fingerprint\":";
-  if (fp) json::append_string(out, json::fingerprint_hex(*fp)); else out += "null";
-  if (!error.empty()) {
-    out += ",\"error\":";
-    json::append_string(out, error);
-  }
-  out += '}';
+  out["type"] = s ? common::Json(s->full_name()) : common::Json(nullptr);
+  out["size"] = ev.size;
+  out["fingerprint"] = fp ? common::Json(json::fingerprint_hex(*fp)) : common::Json(nullptr);
+  if (!error.empty()) out["error"] = error;
   if (ok) *ok = false;
-  return out;
+  return common::json_text(out, common::JsonLayout::kCompact);
 }
 
 DumpStats dump_log(std::ostream& out, const LogReader& reader, const logger::lcm_schema::Registry& types,

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdio>
 
+#include "ssm/common/json_writer.hpp"
 #include "ssm/core/base/key_file.hpp"
 #include "ssm/logger/lcm_json.hpp"
 #include "ssm/logger/lcm_types.hpp"
@@ -111,27 +112,21 @@ void print_verify(std::ostream& out, const VerifyReport& report) {
 }
 
 void print_verify_json(std::ostream& out, const VerifyReport& report, std::string_view log, std::size_t keys) {
-  const auto obj = [](const ChannelAuthCounts& c, bool with_name) {
-    std::string s = "{";
-    if (with_name) {
-      s += "\"channel\":";
-      logger::lcm_json::append_string(s, c.channel);
-      s += ',';
-    }
-    s += "\"messages\":" + std::to_string(c.messages) + ",\"valid\":" + std::to_string(c.valid) +
-         ",\"unsigned\":" + std::to_string(c.unsigned_count) + ",\"invalid\":" + std::to_string(c.invalid) +
-         ",\"not_signed_type\":" + std::to_string(c.not_signed_type) + "}";
-    return s;
+  const auto counts = [](common::Json j, const ChannelAuthCounts& c) {
+    j["messages"] = c.messages;
+    j["valid"] = c.valid;
+    j["unsigned"] = c.unsigned_count;
+    j["invalid"] = c.invalid;
+    j["not_signed_type"] = c.not_signed_type;
+    return j;
   };
-  std::string s = "{\"log\":";
-  logger::lcm_json::append_string(s, log);
-  s += ",\"keys\":" + std::to_string(keys) + ",\"channels\":[";
-  for (std::size_t i = 0; i < report.channels.size(); ++i) {
-    if (i) s += ',';
-    s += obj(report.channels[i], true);
-  }
-  s += "],\"total\":" + obj(report.total, false) + "}\n";
-  out << s;
+  common::Json channels = common::Json::array();
+  for (const auto& c : report.channels) channels.push_back(counts({{"channel", c.channel}}, c));
+  const common::Json j = {{"log", std::string(log)},
+                          {"keys", keys},
+                          {"channels", std::move(channels)},
+                          {"total", counts(common::Json::object(), report.total)}};
+  out << common::json_text(j, common::JsonLayout::kIndented) << '\n';
 }
 
 }  // namespace ssm::logger

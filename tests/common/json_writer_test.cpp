@@ -3,65 +3,70 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <optional>
 
 namespace ssm::common {
 namespace {
 
-TEST(JsonWriter, IndentedLayoutOneMemberPerLine) {
-  JsonWriter j;
-  j.begin_object().key("a").value(1).key("b").begin_array().value(1.5).value("x").end_array();
-  j.key("c").begin_object().end_object().key("d").value(true).end_object();
-  EXPECT_EQ(j.str(),
+TEST(JsonText, IndentedLayoutOneMemberPerLineInInsertionOrder) {
+  Json j;
+  j["b"] = 1;  // not sorted: members keep the order they were added in
+  j["a"] = {1.5, "x"};
+  j["c"] = Json::object();
+  j["d"] = true;
+  EXPECT_EQ(json_text(j, JsonLayout::kIndented),
             "{\n"
-            "  \"a\": 1,\n"
-            "  \"b\": [\n"
+            "  \"b\": 1,\n"
+            "  \"a\": [\n"
             "    1.5,\n"
             "    \"x\"\n"
             "  ],\n"
             "  \"c\": {},\n"
             "  \"d\": true\n"
             "}");
-  // line_break() only matters inline.
-  JsonWriter k;
-  k.begin_object().key("a").value(1).line_break().key("b").value(2).end_object();
-  EXPECT_EQ(k.str(), "{\n  \"a\": 1,\n  \"b\": 2\n}");
+  EXPECT_EQ(json_text(j, JsonLayout::kCompact), R"({"b":1,"a":[1.5,"x"],"c":{},"d":true})");
 }
 
-TEST(JsonWriter, NumbersNonFiniteAsNullAndFixedDecimals) {
-  JsonWriter j(JsonWriter::Layout::kInline);
-  j.begin_array()
-      .value(0.1 + 0.2)                                      // %.6g
-      .value(std::nan(""))
-      .value(std::numeric_limits<double>::infinity())
-      .value(std::optional<double>())
-      .value(std::optional<double>(2.0))
-      .value(std::int64_t{-9'000'000'000})
-      .value(std::uint64_t{18'000'000'000})
-      .fixed(1.23456, 3)
-      .fixed(2.0, 1)
-      .fixed(std::nan(""), 2)
-      .null()
-      .end_array();
-  EXPECT_EQ(j.str(), "[0.3, null, null, null, 2, -9000000000, 18000000000, 1.235, 2.0, null, null]");
+TEST(JsonText, NotANumberIsNullAndEmptyOptionalIsNull) {
+  const Json j = {std::nan(""),
+                  std::numeric_limits<double>::infinity(),
+                  -std::numeric_limits<double>::infinity(),
+                  std::optional<double>(),
+                  std::optional<double>(2.5),
+                  std::optional<int>(3)};
+  EXPECT_EQ(json_text(j, JsonLayout::kCompact), "[null,null,null,null,2.5,3]");
 }
 
-TEST(JsonWriter, InlineLayoutWithLineBreaks) {
-  JsonWriter j(JsonWriter::Layout::kInline);
-  j.begin_object().key("a").value(1).key("e").begin_array().end_array();
-  j.line_break().key("b").begin_object().key("c").fixed(2.5, 2).key("d").null().end_object();
-  j.line_break().key("f").value(false).end_object();
-  EXPECT_EQ(j.str(), "{\"a\": 1, \"e\": [],\n \"b\": {\"c\": 2.50, \"d\": null},\n \"f\": false}");
+TEST(JsonText, DoublesRoundTripAndInt64StampsAreExactIntegers) {
+  const double third = 1.0 / 3.0, sum = 0.1 + 0.2, tiny = 5e-324, big = 1.7976931348623157e308;
+  const std::int64_t stamp_us = 1'700'000'000'123'457;  // more digits than a double holds exactly (2^53 ~ 9e15)
+  const std::int64_t huge = std::numeric_limits<std::int64_t>::max();
+  const std::uint64_t seq = std::numeric_limits<std::uint64_t>::max();
+  const Json j = {third, sum, tiny, big, stamp_us, huge, seq, -9'000'000'000};
+  const std::string text = json_text(j, JsonLayout::kCompact);
+  EXPECT_EQ(text,
+            "[0.3333333333333333,0.30000000000000004,5e-324,1.7976931348623157e+308,1700000000123457,"
+            "9223372036854775807,18446744073709551615,-9000000000]");
+  const Json back = Json::parse(text);
+  EXPECT_EQ(back[0].get<double>(), third);
+  EXPECT_EQ(back[1].get<double>(), sum);
+  EXPECT_EQ(back[2].get<double>(), tiny);
+  EXPECT_EQ(back[3].get<double>(), big);
+  EXPECT_EQ(back[4].get<std::int64_t>(), stamp_us);
+  EXPECT_EQ(back[5].get<std::int64_t>(), huge);
+  EXPECT_EQ(back[6].get<std::uint64_t>(), seq);
 }
 
-TEST(JsonWriter, EscapesQuotesBackslashesAndControlCharacters) {
-  EXPECT_EQ(json_escape("plain"), "\"plain\"");
-  EXPECT_EQ(json_escape("a\"b\\c"), "\"a\\\"b\\\\c\"");
-  EXPECT_EQ(json_escape("l1\nl2\tx\r"), "\"l1\\nl2\\tx\\r\"");
-  EXPECT_EQ(json_escape(std::string_view("\x01\x1f", 2)), "\"\\u0001\\u001f\"");
-  JsonWriter j(JsonWriter::Layout::kInline);
-  j.begin_object().key("k\"").value("v\\").end_object();
-  EXPECT_EQ(j.str(), "{\"k\\\"\": \"v\\\\\"}");
+TEST(JsonText, EscapesAndReplacesBytesThatAreNotUtf8) {
+  Json j;
+  j["k\""] = "a\"b\\c\nd\te\r\x01\x1f";
+  j["utf8"] = "\xc3\xa9\xe2\x82\xac";      // kept as UTF-8, not \u-escaped
+  j["bad"] = std::string("x\xff" "y");     // a stray byte: U+FFFD, never an exception
+  EXPECT_EQ(json_text(j, JsonLayout::kCompact),
+            "{\"k\\\"\":\"a\\\"b\\\\c\\nd\\te\\r\\u0001\\u001f\",\"utf8\":\"\xc3\xa9\xe2\x82\xac\","
+            "\"bad\":\"x\xef\xbf\xbdy\"}");
 }
 
 }  // namespace

@@ -7,8 +7,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <lcm/lcm-cpp.hpp>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -314,18 +316,19 @@ TEST(E2eStats, NearestRankPercentiles) {
 }  // namespace
 }  // namespace ssm::bench
 
-// The JSON summary's exact layout (scripts and the README's tables read it):
-// one sample of known stages -> every statistic is that value; no decisions -> zeros.
+// The JSON summary's keys, structure and values (scripts and the README's
+// tables read it): one sample of known stages -> every statistic is that
+// value; no decisions -> zeros, and p99_meets_target null.
 namespace ssm::bench {
 namespace {
 
-std::string one_value_stats(int n, long long v) {
-  return "{\"n\": " + std::to_string(n) + ", \"p50_us\": " + std::to_string(v) + ", \"p90_us\": " + std::to_string(v) +
-         ", \"p99_us\": " + std::to_string(v) + ", \"max_us\": " + std::to_string(v) +
-         ", \"min_us\": " + std::to_string(v) + ", \"mean_us\": " + std::to_string(v) + ".0}";
+using Json = nlohmann::json;
+
+Json one_value_stats(int n, long long v) {
+  return {{"n", n}, {"p50_us", v}, {"p90_us", v}, {"p99_us", v}, {"max_us", v}, {"min_us", v}, {"mean_us", v}};
 }
 
-TEST(E2eReport, JsonLayout) {
+TEST(E2eReport, JsonSummary) {
   ReportInfo info;
   info.log_path = "runs/a \"b\".lcm";
   info.duration_s = 61.2024;
@@ -359,31 +362,60 @@ TEST(E2eReport, JsonLayout) {
   a.commands.push_back(s);
   std::ostringstream out;
   write_json(out, info, a);
-  std::string cmd = "{\"n\": 1, \"stages\": {\"total\": " + one_value_stats(1, 1500) +
-                    ", \"driver\": " + one_value_stats(1, 300) + ", \"tracker\": " + one_value_stats(1, 600) +
-                    ", \"monitor\": " + one_value_stats(1, 600) + ", \"tracker_cpu\": " + one_value_stats(1, 400) +
-                    ", \"monitor_wait\": " + one_value_stats(1, 100) +
-                    ", \"from_oldest_scan\": " + one_value_stats(1, 1700) +
-                    ", \"to_decision\": " + one_value_stats(1, 1450) +
-                    ", \"total_complete_frames\": " + one_value_stats(1, 1500) +
-                    ", \"total_no_stall\": " + one_value_stats(1, 1500) +
-                    "}, \"share\": {\"driver\": 0.2000, \"tracker\": 0.4000, \"monitor\": 0.4000}, \"incomplete\": 0, "
-                    "\"stalled\": 0, \"logger_late\": 0, \"p99_meets_target\": true}";
-  std::string dec = "{\"n\": 0, \"stages\": {";
-  for (const char* name : {"total", "driver", "tracker", "monitor", "tracker_cpu", "monitor_wait", "from_oldest_scan",
-                           "to_decision", "total_complete_frames", "total_no_stall"})
-    dec += std::string(dec.back() == '{' ? "" : ", ") + "\"" + name + "\": " + one_value_stats(0, 0);
-  dec += "}, \"share\": {\"driver\": 0.0000, \"tracker\": 0.0000, \"monitor\": 0.0000}, \"incomplete\": 0, "
-         "\"stalled\": 0, \"logger_late\": 0, \"p99_meets_target\": null}";
-  EXPECT_EQ(out.str(),
-            "{\"log\": \"runs/a \\\"b\\\".lcm\", \"duration_s\": 61.202, \"events\": 40177, \"decode_errors\": 1, "
-            "\"target_p99_us\": 2000,\n"
-            " \"counts\": {\"commands\": 9, \"other_senders\": 2, \"changes\": 4, \"from_scan\": 1, "
-            "\"not_from_scan\": 3, \"no_status\": 0, \"unmatched\": 0, \"frames\": 50, \"frames_decided\": 48, "
-            "\"scanners\": 2, \"warmup_s\": 2.5, \"warmup_decisions\": 6, \"warmup_commands\": 0, \"stalls\": 3, "
-            "\"stall_max_us\": 4500},\n"
-            " \"commands\": " + cmd + ",\n"
-            " \"decisions\": " + dec + "}\n");
+  const std::string text = out.str();
+  ASSERT_EQ(text.back(), '\n');
+  const Json j = Json::parse(text);
+  const char* stage_names[] = {"total",        "driver",      "tracker",          "monitor",
+                               "tracker_cpu",  "monitor_wait", "from_oldest_scan", "to_decision",
+                               "total_complete_frames", "total_no_stall"};
+  const long long stage_us[] = {1500, 300, 600, 600, 400, 100, 1700, 1450, 1500, 1500};
+  Json cmd_stages, dec_stages;
+  for (std::size_t k = 0; k < std::size(stage_names); ++k) {
+    cmd_stages[stage_names[k]] = one_value_stats(1, stage_us[k]);
+    dec_stages[stage_names[k]] = one_value_stats(0, 0);
+  }
+  const Json cmd = {{"n", 1},
+                    {"stages", cmd_stages},
+                    {"share", {{"driver", 0.2}, {"tracker", 0.4}, {"monitor", 0.4}}},
+                    {"incomplete", 0},
+                    {"stalled", 0},
+                    {"logger_late", 0},
+                    {"p99_meets_target", true}};
+  const Json dec = {{"n", 0},
+                    {"stages", dec_stages},
+                    {"share", {{"driver", 0.0}, {"tracker", 0.0}, {"monitor", 0.0}}},
+                    {"incomplete", 0},
+                    {"stalled", 0},
+                    {"logger_late", 0},
+                    {"p99_meets_target", nullptr}};
+  const Json want = {{"log", "runs/a \"b\".lcm"},
+                     {"duration_s", 61.2024},
+                     {"events", 40177},
+                     {"decode_errors", 1},
+                     {"target_p99_us", 2000},
+                     {"counts",
+                      {{"commands", 9},
+                       {"other_senders", 2},
+                       {"changes", 4},
+                       {"from_scan", 1},
+                       {"not_from_scan", 3},
+                       {"no_status", 0},
+                       {"unmatched", 0},
+                       {"frames", 50},
+                       {"frames_decided", 48},
+                       {"scanners", 2},
+                       {"warmup_s", 2.5},
+                       {"warmup_decisions", 6},
+                       {"warmup_commands", 0},
+                       {"stalls", 3},
+                       {"stall_max_us", 4500}}},
+                     {"commands", cmd},
+                     {"decisions", dec}};
+  EXPECT_EQ(j, want) << text;
+  // Members in the order written (the order of the table), not sorted.
+  EXPECT_LT(text.find("\"log\""), text.find("\"duration_s\""));
+  EXPECT_LT(text.find("\"counts\""), text.find("\"commands\": {"));
+  EXPECT_LT(text.find("\"commands\": {"), text.find("\"decisions\""));
 }
 
 }  // namespace

@@ -134,7 +134,9 @@ for sid in scans:
         fail(f"no HEALTH from scanner_driver {sid}")
         continue
     last = hs[-1]
-    print(f"{sid}: last HEALTH: " + ", ".join(f"{k}={v:g}" for k, v in sorted(last.items())))
+    # A metric that is not a number (NaN, infinity) is null in the dump (docs/json.md).
+    print(f"{sid}: last HEALTH: " + ", ".join(f"{k}={'null' if v is None else format(v, 'g')}"
+                                             for k, v in sorted(last.items())))
     if last.get("connected") != 1 or last.get("malformed_telegrams") != 0 or last.get("reconnects") != 0:
         fail(f"{sid}: HEALTH says connected={last.get('connected')} malformed={last.get('malformed_telegrams')}")
     # One HEALTH period (0.2 s) holds 4-6 scans; the mean over the run is 25 Hz.

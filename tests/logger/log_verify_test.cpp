@@ -3,7 +3,7 @@
 #include "ssm/logger/log_verify.hpp"
 
 #include <gtest/gtest.h>
-#include <json/json.h>
+#include <nlohmann/json.hpp>
 
 #include <fstream>
 #include <sstream>
@@ -128,18 +128,20 @@ TEST_F(VerifyTest, CountsPerChannelUnderEveryKeyOfTheDirectory) {
 
   std::ostringstream js;
   print_verify_json(js, r, "v.lcm", 2);
-  Json::Value v;
-  std::istringstream in(js.str());
-  ASSERT_TRUE(Json::parseFromStream(Json::CharReaderBuilder(), in, &v, nullptr)) << js.str();
-  EXPECT_EQ(v["log"].asString(), "v.lcm");
-  EXPECT_EQ(v["keys"].asInt(), 2);
+  nlohmann::json v = nlohmann::json::parse(js.str());
+  EXPECT_EQ(v["log"], "v.lcm");
+  EXPECT_EQ(v["keys"], 2);
   ASSERT_EQ(v["channels"].size(), 5u);
-  EXPECT_EQ(v["channels"][1]["channel"].asString(), "SCAN_A");
-  EXPECT_EQ(v["channels"][1]["valid"].asInt(), 3);
-  EXPECT_EQ(v["channels"][1]["unsigned"].asInt(), 2);
-  EXPECT_EQ(v["channels"][1]["invalid"].asInt(), 3);
-  EXPECT_EQ(v["channels"][3]["not_signed_type"].asInt(), 2);
-  EXPECT_EQ(v["total"]["messages"].asInt(), 16);
+  EXPECT_EQ(v["channels"][1]["channel"], "SCAN_A");
+  EXPECT_EQ(v["channels"][1]["messages"], 8);
+  EXPECT_EQ(v["channels"][1]["valid"], 3);
+  EXPECT_EQ(v["channels"][1]["unsigned"], 2);
+  EXPECT_EQ(v["channels"][1]["invalid"], 3);
+  EXPECT_EQ(v["channels"][1]["not_signed_type"], 0);
+  EXPECT_EQ(v["channels"][3]["not_signed_type"], 2);
+  EXPECT_EQ(v["total"]["messages"], 16);
+  EXPECT_EQ(v["total"]["valid"], 6);
+  EXPECT_FALSE(v["total"].contains("channel"));
 }
 
 TEST_F(VerifyTest, RefusesAKeyFileOthersMayReadNamingIt) {

@@ -48,7 +48,4 @@ struct TimingArgs {
 void add_timing(CLI::App& sub, TimingArgs& a);
 int run_timing(const TimingArgs& a, std::ostream& out, std::ostream& err);
 
-// JSON number: finite values as %.9g, others as null.
-std::string json_number(double v);
-
 }  // namespace ssm::calc

@@ -5,6 +5,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "ssm/common/json_writer.hpp"
 #include "ssm/core/safety/danger_index.hpp"
 #include "ssm/core/safety/impact_model.hpp"
 #include "tools/ssm_calc/calc.hpp"
@@ -107,42 +108,42 @@ int run_danger(const DangerArgs& a, std::ostream& out, std::ostream& err) {
 
   std::ostringstream o;
   if (a.json) {
-    o << "{";
-    if (principal)
-      o << "\"principal_masses_kg\": [" << json_number(principal->masses_kg(0)) << ", "
-        << json_number(principal->masses_kg(1)) << ", " << json_number(principal->masses_kg(2)) << "], ";
-    o << "\"effective_mass_kg\": " << json_number(p.impact.robot_mass_kg)
-      << ", \"human_mass_kg\": " << json_number(p.impact.human_mass_kg)
-      << ", \"stiffness_n_m\": " << json_number(p.impact.stiffness_n_m) << ", \"model\": \"" << a.model << "\""
-      << ", \"speed_m_s\": " << json_number(a.speed_m_s) << ", \"distance_m\": " << json_number(a.distance_m)
-      << ", \"critical_force_n\": " << json_number(p.critical_force_n)
-      << ", \"critical_accel_m_s2\": " << json_number(p.critical_accel_m_s2)
-      << ", \"critical_accel_g\": " << json_number(p.critical_accel_m_s2 / core::kStandardGravity_m_s2)
-      << ", \"force_n\": " << json_number(core::impact_force_n(p.model, p.impact, a.speed_m_s))
-      << ", \"accel_m_s2\": " << json_number(core::impact_accel_m_s2(p.model, p.impact, a.speed_m_s))
-      << ", \"indices\": {\"distance\": " << json_number(di.distance) << ", \"force\": " << json_number(di.force)
-      << ", \"accel\": " << json_number(di.accel) << ", \"weighted\": " << json_number(di.weighted) << "}"
-      << ", \"max_speed_m_s\": {\"distance\": " << json_number(di.max_speed_distance_m_s)
-      << ", \"force\": " << json_number(di.max_speed_force_m_s) << ", \"accel\": " << json_number(di.max_speed_accel_m_s)
-      << ", \"weighted\": " << json_number(di.max_speed_weighted_m_s) << ", \"iso_two_body\": " << json_number(iso)
-      << "}, \"admissible\": [";
-    for (std::size_t r = 0; r < rows.size(); ++r) {
-      const double f = rows[r].force_n;
-      o << (r ? ", " : "") << "{\"region\": \"" << rows[r].region << "\", \"force_n\": " << json_number(f)
-        << ", \"max_speed_m_s\": " << json_number(gain_f > 0 ? f / gain_f : INFINITY)
-        << ", \"iso_max_speed_m_s\": "
-        << json_number(core::iso_two_body_max_speed(f, p.impact.robot_mass_kg, p.impact.human_mass_kg,
-                                                    p.impact.stiffness_n_m))
-        << ", \"mass_kg\": [";
-      for (std::size_t k = 0; k < a.speeds_m_s.size(); ++k)
-        o << (k ? ", " : "")
-          << json_number(core::admissible_robot_mass_kg(f, a.speeds_m_s[k], p.impact.human_mass_kg, p.impact.stiffness_n_m));
-      o << "]}";
+    common::Json j;
+    if (principal) j["principal_masses_kg"] = {principal->masses_kg(0), principal->masses_kg(1), principal->masses_kg(2)};
+    j["effective_mass_kg"] = p.impact.robot_mass_kg;
+    j["human_mass_kg"] = p.impact.human_mass_kg;
+    j["stiffness_n_m"] = p.impact.stiffness_n_m;
+    j["model"] = a.model;
+    j["speed_m_s"] = a.speed_m_s;
+    j["distance_m"] = a.distance_m;
+    j["critical_force_n"] = p.critical_force_n;
+    j["critical_accel_m_s2"] = p.critical_accel_m_s2;
+    j["critical_accel_g"] = p.critical_accel_m_s2 / core::kStandardGravity_m_s2;
+    j["force_n"] = core::impact_force_n(p.model, p.impact, a.speed_m_s);
+    j["accel_m_s2"] = core::impact_accel_m_s2(p.model, p.impact, a.speed_m_s);
+    j["indices"] = {{"distance", di.distance}, {"force", di.force}, {"accel", di.accel}, {"weighted", di.weighted}};
+    j["max_speed_m_s"] = {{"distance", di.max_speed_distance_m_s},
+                          {"force", di.max_speed_force_m_s},
+                          {"accel", di.max_speed_accel_m_s},
+                          {"weighted", di.max_speed_weighted_m_s},
+                          {"iso_two_body", iso}};
+    common::Json admissible = common::Json::array();
+    for (const auto& row : rows) {
+      const double f = row.force_n;
+      common::Json mass_kg = common::Json::array();
+      for (const double v : a.speeds_m_s)
+        mass_kg.push_back(core::admissible_robot_mass_kg(f, v, p.impact.human_mass_kg, p.impact.stiffness_n_m));
+      admissible.push_back(
+          {{"region", row.region},
+           {"force_n", f},
+           {"max_speed_m_s", gain_f > 0 ? f / gain_f : INFINITY},
+           {"iso_max_speed_m_s",
+            core::iso_two_body_max_speed(f, p.impact.robot_mass_kg, p.impact.human_mass_kg, p.impact.stiffness_n_m)},
+           {"mass_kg", std::move(mass_kg)}});
     }
-    o << "], \"speeds_m_s\": [";
-    for (std::size_t k = 0; k < a.speeds_m_s.size(); ++k) o << (k ? ", " : "") << json_number(a.speeds_m_s[k]);
-    o << "]}\n";
-    out << o.str();
+    j["admissible"] = std::move(admissible);
+    j["speeds_m_s"] = a.speeds_m_s;
+    out << common::json_text(j, common::JsonLayout::kIndented) << '\n';
     return 0;
   }
   if (principal)

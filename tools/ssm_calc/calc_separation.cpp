@@ -2,17 +2,11 @@
 #include <cstdio>
 #include <ostream>
 
+#include "ssm/common/json_writer.hpp"
 #include "ssm/core/safety/separation.hpp"
 #include "tools/ssm_calc/calc.hpp"
 
 namespace ssm::calc {
-
-std::string json_number(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
 
 void add_separation(CLI::App& sub, SeparationArgs& a) {
   sub.add_option("--kh", a.k_h_m_s, "K_H, human speed (m/s)")->required()->check(CLI::NonNegativeNumber);
@@ -26,11 +20,12 @@ void add_separation(CLI::App& sub, SeparationArgs& a) {
 int run_separation(const SeparationArgs& a, std::ostream& out, std::ostream&) {
   const core::SeparationTerms s = core::separation_distance(a.k_h_m_s, a.k_r_m_s, a.t_r_s, a.a_m_s2, a.c_m);
   if (a.json) {
-    out << "{\"separation_m\": " << json_number(s.separation_m) << ", \"human_term_m\": " << json_number(s.human_term_m)
-        << ", \"robot_term_m\": " << json_number(s.robot_term_m) << ", \"braking_m\": " << json_number(s.braking_m)
-        << ", \"intrusion_m\": " << json_number(s.intrusion_m) << ", \"t_b_s\": " << json_number(s.t_b_s)
-        << ", \"k_h_m_s\": " << json_number(a.k_h_m_s) << ", \"k_r_m_s\": " << json_number(a.k_r_m_s)
-        << ", \"t_r_s\": " << json_number(a.t_r_s) << ", \"a_m_s2\": " << json_number(a.a_m_s2) << "}\n";
+    const common::Json j = {{"separation_m", s.separation_m}, {"human_term_m", s.human_term_m},
+                            {"robot_term_m", s.robot_term_m}, {"braking_m", s.braking_m},
+                            {"intrusion_m", s.intrusion_m},   {"t_b_s", s.t_b_s},
+                            {"k_h_m_s", a.k_h_m_s},           {"k_r_m_s", a.k_r_m_s},
+                            {"t_r_s", a.t_r_s},               {"a_m_s2", a.a_m_s2}};
+    out << common::json_text(j, common::JsonLayout::kIndented) << '\n';
     return 0;
   }
   char buf[512];

@@ -2,6 +2,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "ssm/common/json_writer.hpp"
 #include "ssm/core/evaluation/timing_regression.hpp"
 #include "tools/ssm_calc/calc.hpp"
 
@@ -39,28 +40,28 @@ int run_timing(const TimingArgs& a, std::ostream& out, std::ostream& err) {
     return 1;
   }
   const core::TimingFit& f = *r.fit;
-  const auto n = json_number;
   // Intervals are one-sided: t_r + t_r_ci and t_d + t_d_ci are the upper bounds,
   // a + a_ci (a_ci <= 0) the lower bound of the deceleration.
-  out << "{\n"
-      << "  \"t_r_s\": " << n(f.t_r_s) << ",\n"
-      << "  \"t_r_ci_s\": " << n(f.t_r_ci_s) << ",\n"
-      << "  \"a_m_s2\": " << n(f.a_mm_s2 / 1000.0) << ",\n"
-      << "  \"a_ci_m_s2\": " << n(f.a_ci_mm_s2 / 1000.0) << ",\n"
-      << "  \"t_d_s\": " << n(f.t_d_s) << ",\n"
-      << "  \"t_d_ci_s\": " << n(f.t_d_ci_s) << ",\n"
-      << "  \"confidence\": " << n(a.confidence) << ",\n"
-      << "  \"v100_mm_s\": " << n(f.v100_mm_s) << ",\n"
-      << "  \"travel_sign\": " << f.travel_sign << ",\n"
-      << "  \"beam_runs\": " << f.beam_runs << ",\n"
-      << "  \"paired_runs\": " << f.paired_runs << ",\n"
-      << "  \"coefficients\": {\"c0_mm\": " << n(f.c0_mm) << ", \"c1_mm\": " << n(f.c1_mm) << ", \"c2_mm\": "
-      << n(f.c2_mm) << ", \"se_c1_mm\": " << n(f.se_c1_mm) << ", \"se_c2_mm\": " << n(f.se_c2_mm)
-      << ", \"e0_mm\": " << n(f.e0_mm) << ", \"t_d_s\": " << n(f.t_d_s) << ", \"se_t_d_s\": " << n(f.se_t_d_s)
-      << ", \"k_beam\": " << n(f.k_beam) << ", \"k_pair\": " << n(f.k_pair) << "},\n"
-      << "  \"model\": \"beam_stop = c0 + s (c1 i + c2 i^2), i = speed / v100, s = travel_sign; "
-         "sensor_stop - beam_stop = s (e0 + t_d speed)\"\n"
-      << "}\n";
+  const common::Json coefficients = {{"c0_mm", f.c0_mm},       {"c1_mm", f.c1_mm},   {"c2_mm", f.c2_mm},
+                                     {"se_c1_mm", f.se_c1_mm}, {"se_c2_mm", f.se_c2_mm}, {"e0_mm", f.e0_mm},
+                                     {"t_d_s", f.t_d_s},       {"se_t_d_s", f.se_t_d_s}, {"k_beam", f.k_beam},
+                                     {"k_pair", f.k_pair}};
+  const common::Json j = {
+      {"t_r_s", f.t_r_s},
+      {"t_r_ci_s", f.t_r_ci_s},
+      {"a_m_s2", f.a_mm_s2 / 1000.0},
+      {"a_ci_m_s2", f.a_ci_mm_s2 / 1000.0},
+      {"t_d_s", f.t_d_s},
+      {"t_d_ci_s", f.t_d_ci_s},
+      {"confidence", a.confidence},
+      {"v100_mm_s", f.v100_mm_s},
+      {"travel_sign", f.travel_sign},
+      {"beam_runs", f.beam_runs},
+      {"paired_runs", f.paired_runs},
+      {"coefficients", coefficients},
+      {"model", "beam_stop = c0 + s (c1 i + c2 i^2), i = speed / v100, s = travel_sign; "
+                "sensor_stop - beam_stop = s (e0 + t_d speed)"}};
+  out << common::json_text(j, common::JsonLayout::kIndented) << '\n';
   return 0;
 }
 

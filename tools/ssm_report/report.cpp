@@ -12,7 +12,8 @@
 namespace ssm::tools {
 namespace {
 
-using common::JsonWriter;
+using common::Json;
+using common::JsonLayout;
 
 // Colours (BGR) shared by every plot.
 const cv::Scalar kSpeed(180, 90, 20), kDist(40, 40, 40), kPause(0, 140, 255), kContact(0, 0, 220),
@@ -35,56 +36,48 @@ Report make_report(LogInputs inputs, const ReportOptions& opt) {
 }
 
 std::string report_to_json(const Report& r, const std::string& log_name) {
-  JsonWriter j;
-  j.begin_object();
-  j.key("log").value(log_name);
-  j.key("events").begin_array();
+  Json events = Json::array();
   for (const core::ApproachEvent& e : r.events) {
-    j.begin_object();
-    j.key("t_start_s").value(*rel_s(r, e.start_us));
-    j.key("t_end_s").value(*rel_s(r, e.end_us));
-    j.key("open_at_end").value(e.open_at_end);
-    j.key("min_distance_m").value(e.min_distance_m);
-    j.key("t_min_distance_s").value(*rel_s(r, e.min_distance_us));
-    j.key("contact_threshold_m").value(e.contact_threshold_m);
-    j.key("stopped_before_contact").value(e.stopped_before_contact);
-    j.key("approach_threshold_m").value(e.approach_threshold_m);
-    j.key("pause_threshold_m").value(e.pause_threshold_m);
-    j.key("stop_issued_s").value(rel_s(r, e.stop_issued_us));
-    j.key("stopping_time_s").value(e.stopping_time_s);
-    j.key("stopping_distance_m").value(e.stopping_distance_m);
-    j.key("contact_threshold_crossed_s").value(rel_s(r, e.contact_threshold_crossed_us));
-    j.key("speed_at_contact_threshold_m_s").value(e.speed_at_contact_threshold_m_s);
-    j.key("max_speed_below_contact_m_s").value(e.max_speed_below_contact_m_s);
-    j.key("time_below_contact_s").value(e.time_below_contact_s);
-    j.key("contact_flagged").value(e.contact_flagged);
-    j.end_object();
+    events.push_back({{"t_start_s", rel_s(r, e.start_us)},
+                      {"t_end_s", rel_s(r, e.end_us)},
+                      {"open_at_end", e.open_at_end},
+                      {"min_distance_m", e.min_distance_m},
+                      {"t_min_distance_s", rel_s(r, e.min_distance_us)},
+                      {"contact_threshold_m", e.contact_threshold_m},
+                      {"stopped_before_contact", e.stopped_before_contact},
+                      {"approach_threshold_m", e.approach_threshold_m},
+                      {"pause_threshold_m", e.pause_threshold_m},
+                      {"stop_issued_s", rel_s(r, e.stop_issued_us)},
+                      {"stopping_time_s", e.stopping_time_s},
+                      {"stopping_distance_m", e.stopping_distance_m},
+                      {"contact_threshold_crossed_s", rel_s(r, e.contact_threshold_crossed_us)},
+                      {"speed_at_contact_threshold_m_s", e.speed_at_contact_threshold_m_s},
+                      {"max_speed_below_contact_m_s", e.max_speed_below_contact_m_s},
+                      {"time_below_contact_s", e.time_below_contact_s},
+                      {"contact_flagged", e.contact_flagged}});
   }
-  j.end_array();
   const core::TrialSummary& s = r.summary;
-  j.key("summary").begin_object();
-  j.key("events").value(s.events);
-  j.key("failures").value(s.failures);
-  j.key("robot_travel_m").value(s.robot_travel_m);
-  j.key("time_at_full_speed_s").value(s.time_at_full_speed_s);
-  j.key("full_speed_m_s").value(s.full_speed_m_s);
-  j.key("time_at_rest_s").value(s.time_at_rest_s);
-  j.key("duration_s").value(s.duration_s);
-  j.key("min_distance_m").value(s.min_distance_m);
-  j.key("contacts").value(s.contacts);
-  j.key("stops_issued").value(s.stops_issued);
-  j.key("truth_samples").value(static_cast<std::int64_t>(r.inputs.truth.size()));
-  j.key("status_samples").value(static_cast<std::int64_t>(r.inputs.thresholds.size()));
-  j.key("command_samples").value(static_cast<std::int64_t>(r.inputs.commands.size()));
-  j.key("log_events").value(r.inputs.events_read);
   std::int64_t errors = 0, rejected = 0;
   for (const auto& [ch, n] : r.inputs.decode_errors) errors += n;
   for (const auto& [ch, n] : r.inputs.rejected) rejected += n;
-  j.key("decode_errors").value(errors);
-  j.key("rejected_messages").value(rejected);
-  j.end_object();
-  j.end_object();
-  return j.str() + "\n";
+  const Json summary = {{"events", s.events},
+                        {"failures", s.failures},
+                        {"robot_travel_m", s.robot_travel_m},
+                        {"time_at_full_speed_s", s.time_at_full_speed_s},
+                        {"full_speed_m_s", s.full_speed_m_s},
+                        {"time_at_rest_s", s.time_at_rest_s},
+                        {"duration_s", s.duration_s},
+                        {"min_distance_m", s.min_distance_m},
+                        {"contacts", s.contacts},
+                        {"stops_issued", s.stops_issued},
+                        {"truth_samples", r.inputs.truth.size()},
+                        {"status_samples", r.inputs.thresholds.size()},
+                        {"command_samples", r.inputs.commands.size()},
+                        {"log_events", r.inputs.events_read},
+                        {"decode_errors", errors},
+                        {"rejected_messages", rejected}};
+  const Json j = {{"log", log_name}, {"events", std::move(events)}, {"summary", summary}};
+  return json_text(j, JsonLayout::kIndented) + "\n";
 }
 
 namespace {

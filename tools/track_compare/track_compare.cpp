@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "ssm/common/json_writer.hpp"
 #include "ssm/ground_truth_t.hpp"
 #include "ssm/logger/log_reader.hpp"
 #include "ssm/track_list_t.hpp"
@@ -58,28 +59,6 @@ std::string fmt(double v, int prec) {
   char b[64];
   std::snprintf(b, sizeof b, "%.*f", prec, v);
   return b;
-}
-
-std::string json_num(double v) {
-  if (!std::isfinite(v)) return "null";
-  char b[64];
-  std::snprintf(b, sizeof b, "%.9g", v);
-  return b;
-}
-
-std::string json_str(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') o += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char b[8];
-      std::snprintf(b, sizeof b, "\\u%04x", c);
-      o += b;
-      continue;
-    }
-    o += c;
-  }
-  return o + "\"";
 }
 
 }  // namespace
@@ -181,28 +160,38 @@ std::string format_table(const CompareResult& r, double gate_m) {
 }
 
 std::string to_json(const CompareResult& r, const CompareOptions& opt) {
-  std::ostringstream o;
-  o << "{\"gate_m\": " << json_num(opt.gate_m) << ", \"truth_channel\": " << json_str(opt.truth_channel)
-    << ", \"truth_samples\": " << r.truth_samples << ", \"include_tentative\": "
-    << (opt.include_tentative ? "true" : "false") << ", \"channels\": {";
-  bool first = true;
+  common::Json channels = common::Json::object();
   for (const auto& c : r.channels) {
     const auto& m = c.mot;
-    o << (first ? "" : ", ") << json_str(c.channel) << ": {\"tracker_name\": " << json_str(c.tracker_name)
-      << ", \"frames\": " << m.frames << ", \"mota\": " << json_num(m.mota) << ", \"motp_m\": "
-      << json_num(m.motp_m) << ", \"idf1\": " << json_num(m.idf1) << ", \"id_switches\": " << m.id_switches
-      << ", \"false_positives\": " << m.false_positives << ", \"misses\": " << m.misses
-      << ", \"matches\": " << m.matches << ", \"truth_objects\": " << m.truth_objects
-      << ", \"hypotheses\": " << m.hypotheses << ", \"idtp\": " << m.idtp << ", \"idfp\": " << m.idfp
-      << ", \"idfn\": " << m.idfn << ", \"lists\": " << c.lists << ", \"unscored\": " << c.unscored
-      << ", \"degraded\": " << c.degraded << ", \"faults\": " << c.faults
-      << ", \"decode_errors\": " << c.decode_errors << ", \"processing_time_p50_us\": "
-      << json_num(c.processing_p50_us) << ", \"processing_time_p99_us\": " << json_num(c.processing_p99_us)
-      << ", \"processing_time_max_us\": " << json_num(c.processing_max_us) << "}";
-    first = false;
+    channels[c.channel] = {{"tracker_name", c.tracker_name},
+                           {"frames", m.frames},
+                           {"mota", m.mota},
+                           {"motp_m", m.motp_m},
+                           {"idf1", m.idf1},
+                           {"id_switches", m.id_switches},
+                           {"false_positives", m.false_positives},
+                           {"misses", m.misses},
+                           {"matches", m.matches},
+                           {"truth_objects", m.truth_objects},
+                           {"hypotheses", m.hypotheses},
+                           {"idtp", m.idtp},
+                           {"idfp", m.idfp},
+                           {"idfn", m.idfn},
+                           {"lists", c.lists},
+                           {"unscored", c.unscored},
+                           {"degraded", c.degraded},
+                           {"faults", c.faults},
+                           {"decode_errors", c.decode_errors},
+                           {"processing_time_p50_us", c.processing_p50_us},
+                           {"processing_time_p99_us", c.processing_p99_us},
+                           {"processing_time_max_us", c.processing_max_us}};
   }
-  o << "}}\n";
-  return o.str();
+  const common::Json j = {{"gate_m", opt.gate_m},
+                          {"truth_channel", opt.truth_channel},
+                          {"truth_samples", r.truth_samples},
+                          {"include_tentative", opt.include_tentative},
+                          {"channels", std::move(channels)}};
+  return common::json_text(j, common::JsonLayout::kIndented) + "\n";
 }
 
 }  // namespace ssm::tools

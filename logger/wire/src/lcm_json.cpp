@@ -12,6 +12,7 @@ using lcm_schema::Member;
 using lcm_schema::Primitive;
 using lcm_schema::Registry;
 using lcm_schema::Struct;
+using Json = nlohmann::ordered_json;
 
 std::optional<uint64_t> read_fingerprint(const uint8_t* data, std::size_t size) {
   if (size < 8) return std::nullopt;
@@ -29,45 +30,15 @@ std::string fingerprint_hex(uint64_t fingerprint) {
 
 namespace {
 
-// Length of the valid UTF-8 sequence starting at s[i], or 0 if invalid.
-std::size_t utf8_length(std::string_view s, std::size_t i) {
-  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = b(i);
-  std::size_t n = 0;
-  uint32_t cp = 0;
-  if (c >= 0xc2 && c <= 0xdf) { n = 2; cp = c & 0x1f; }
-  else if (c >= 0xe0 && c <= 0xef) { n = 3; cp = c & 0x0f; }
-  else if (c >= 0xf0 && c <= 0xf4) { n = 4; cp = c & 0x07; }
-  else return 0;
-  if (i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((b(i + k) & 0xc0) != 0x80) return 0;
-    cp = (cp << 6) | (b(i + k) & 0x3f);
-  }
-  if ((n == 3 && (cp < 0x800 || (cp >= 0xd800 && cp <= 0xdfff))) || (n == 4 && (cp < 0x10000 || cp > 0x10ffff)))
-    return 0;
-  return n;
-}
-
-void append_u00(std::string& out, unsigned char c) {
-  static constexpr char kHex[] = "0123456789abcdef";
-  out += "\\u00";
-  out += kHex[c >> 4];
-  out += kHex[c & 0xf];
-}
-
-template <typename T>
-void append_number(std::string& out, T v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
-}
-
-template <typename F>
-void append_floating(std::string& out, F v) {
-  if (std::isnan(v)) { out += "\"nan\""; return; }
-  if (std::isinf(v)) { out += v > 0 ? "\"inf\"" : "\"-inf\""; return; }
-  append_number(out, v);
+// The double nearest to the float's shortest decimal form: JSON numbers are
+// doubles, and 0.1f as a double would print as 0.10000000149011612.
+double short_double(float v) {
+  if (!std::isfinite(v)) return static_cast<double>(v);
+  char buf[32];
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  double d = 0.0;
+  std::from_chars(buf, end, d);
+  return d;
 }
 
 class Decoder {
@@ -84,17 +55,15 @@ class Decoder {
     pos_ = 8;
   }
 
-  void decode_struct(const Struct& s, std::string& out, int depth) {
+  Json decode_struct(const Struct& s, int depth) {
     if (depth > 64) fail("types nested more than 64 deep");
     // Values of the scalar integer members, for variable dimensions.
     std::vector<std::pair<const std::string*, int64_t>> ints;
-    out += '{';
-    bool first = true;
+    Json out = Json::object();
+    // Members are unique by the schema: append them without a look-up.
+    auto& members = out.get_ref<Json::object_t&>();
+    members.reserve(s.members.size());
     for (const Member& m : s.members) {
-      if (!first) out += ',';
-      first = false;
-      append_string(out, m.name);
-      out += ':';
       std::vector<int64_t> counts;
       for (const auto& d : m.dims) {
         int64_t n = d.fixed;
@@ -107,15 +76,16 @@ class Decoder {
         counts.push_back(n);
       }
       if (counts.empty()) {
-        const int64_t v = decode_value(m, out, depth);
+        int64_t v = 0;
+        members.emplace_back(m.name, decode_value(m, depth, &v));
         if (m.primitive && *m.primitive != Primitive::kString && *m.primitive != Primitive::kFloat &&
             *m.primitive != Primitive::kDouble)
           ints.emplace_back(&m.name, v);
       } else {
-        decode_array(m, counts, 0, out, depth);
+        members.emplace_back(m.name, decode_array(m, counts, 0, depth));
       }
     }
-    out += '}';
+    return out;
   }
 
   std::size_t pos() const { return pos_; }
@@ -151,8 +121,7 @@ class Decoder {
     return 1;
   }
 
-  void decode_array(const Member& m, const std::vector<int64_t>& counts, std::size_t dim, std::string& out,
-                    int depth) {
+  Json decode_array(const Member& m, const std::vector<int64_t>& counts, std::size_t dim, int depth) {
     const int64_t n = counts[dim];
     // A count larger than the remaining bytes could hold is corrupt: stop
     // before looping over it.
@@ -162,78 +131,47 @@ class Decoder {
     if (n > 0 && elems > static_cast<double>((size_ - pos_) / unit + (min_size(m) == 0 ? 1 : 0)))
       fail(m.name + ": " + std::to_string(n) + " elements do not fit in the " + std::to_string(size_ - pos_) +
            " bytes left");
-    out += '[';
-    for (int64_t i = 0; i < n; ++i) {
-      if (i) out += ',';
-      if (dim + 1 < counts.size())
-        decode_array(m, counts, dim + 1, out, depth);
-      else
-        decode_value(m, out, depth);
-    }
-    out += ']';
+    Json out = Json::array();
+    auto& elements = out.get_ref<Json::array_t&>();
+    elements.reserve(static_cast<std::size_t>(std::max<int64_t>(n, 0)));
+    for (int64_t i = 0; i < n; ++i)
+      elements.push_back(dim + 1 < counts.size() ? decode_array(m, counts, dim + 1, depth) : decode_value(m, depth));
+    return out;
   }
 
-  // Appends one value; returns it when it is an integer (for dimensions).
-  int64_t decode_value(const Member& m, std::string& out, int depth) {
-    if (!m.primitive) {
-      decode_struct(*reg_.find(m.type), out, depth + 1);
-      return 0;
-    }
+  // One value; `*as_int` is set to it when it is an integer (for dimensions).
+  Json decode_value(const Member& m, int depth, int64_t* as_int = nullptr) {
+    int64_t unused = 0;
+    int64_t& iv = as_int ? *as_int : unused;
+    if (!m.primitive) return decode_struct(*reg_.find(m.type), depth + 1);
     switch (*m.primitive) {
-      case Primitive::kInt8: {
-        const auto v = static_cast<int8_t>(be(1, "int8_t"));
-        append_number(out, static_cast<int>(v));
-        return v;
-      }
-      case Primitive::kByte: {
-        const auto v = static_cast<uint8_t>(be(1, "byte"));
-        append_number(out, static_cast<int>(v));
-        return v;
-      }
-      case Primitive::kBoolean: {
-        const auto v = static_cast<int8_t>(be(1, "boolean"));
-        out += v ? "true" : "false";
-        return v;
-      }
-      case Primitive::kInt16: {
-        const auto v = static_cast<int16_t>(be(2, "int16_t"));
-        append_number(out, v);
-        return v;
-      }
-      case Primitive::kInt32: {
-        const auto v = static_cast<int32_t>(be(4, "int32_t"));
-        append_number(out, v);
-        return v;
-      }
-      case Primitive::kInt64: {
-        const auto v = static_cast<int64_t>(be(8, "int64_t"));
-        append_number(out, v);
-        return v;
-      }
+      case Primitive::kInt8: return iv = static_cast<int8_t>(be(1, "int8_t"));
+      case Primitive::kByte: return iv = static_cast<uint8_t>(be(1, "byte"));
+      case Primitive::kBoolean: return (iv = static_cast<int8_t>(be(1, "boolean"))) != 0;
+      case Primitive::kInt16: return iv = static_cast<int16_t>(be(2, "int16_t"));
+      case Primitive::kInt32: return iv = static_cast<int32_t>(be(4, "int32_t"));
+      case Primitive::kInt64: return iv = static_cast<int64_t>(be(8, "int64_t"));
       case Primitive::kFloat: {
         const auto bits = static_cast<uint32_t>(be(4, "float"));
         float v;
         std::memcpy(&v, &bits, 4);
-        append_floating(out, v);
-        return 0;
+        return short_double(v);
       }
       case Primitive::kDouble: {
         const uint64_t bits = be(8, "double");
         double v;
         std::memcpy(&v, &bits, 8);
-        append_floating(out, v);
-        return 0;
+        return v;
       }
       case Primitive::kString: {
         const auto len = static_cast<int32_t>(be(4, "string length"));
         if (len < 1) fail(m.name + ": string length " + std::to_string(len) + " (must include the NUL)");
         const uint8_t* p = take(static_cast<std::size_t>(len), "string");
         if (p[len - 1] != 0) fail(m.name + ": string is not NUL-terminated");
-        append_string(out, std::string_view(reinterpret_cast<const char*>(p), static_cast<std::size_t>(len - 1)));
-        return 0;
+        return std::string(reinterpret_cast<const char*>(p), static_cast<std::size_t>(len - 1));
       }
     }
-    return 0;
+    return nullptr;
   }
 
   const Registry& reg_;
@@ -248,41 +186,9 @@ Decoded decode(const Registry& registry, const Struct& s, const uint8_t* data, s
   Decoder d(registry, data, size);
   d.skip_fingerprint(s);
   Decoded out;
-  d.decode_struct(s, out.json, 0);
+  out.msg = d.decode_struct(s, 0);
   out.consumed = d.pos();
   return out;
 }
-
-void append_string(std::string& out, std::string_view s) {
-  out += '"';
-  for (std::size_t i = 0; i < s.size();) {
-    const auto c = static_cast<unsigned char>(s[i]);
-    if (c >= 0x80) {
-      const std::size_t n = utf8_length(s, i);
-      if (n == 0) {  // not UTF-8: keep the byte, as the Latin-1 code point
-        append_u00(out, c);
-        ++i;
-      } else {
-        out.append(s.substr(i, n));
-        i += n;
-      }
-      continue;
-    }
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (c < 0x20 || c == 0x7f) append_u00(out, c); else out += static_cast<char>(c);
-    }
-    ++i;
-  }
-  out += '"';
-}
-
-void append_double(std::string& out, double v) { append_floating(out, v); }
-void append_float(std::string& out, float v) { append_floating(out, v); }
 
 }  // namespace ssm::logger::lcm_json

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace ssm::logger::lcm_json {
@@ -39,12 +40,21 @@ lcm_schema::Registry demo_registry() {
   return r;
 }
 
+// How the project writes it (common::json_text, which this pure library cannot link).
+std::string text(const nlohmann::ordered_json& j) {
+  return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
 TEST(LcmJson, DecodesEveryKindOfMember) {
   const auto r = demo_registry();
   const Decoded d = decode(r, *r.find("demo.outer_t"), kEncoded.data(), kEncoded.size());
-  EXPECT_EQ(d.json,
-            R"({"utime":-5,"n":1,"m":1,"v":[[1.5,-0]],"items":[{"a":-2,"s":["x","\u00ff"]}],)"
+  // Members in .lcm order; the float 0.1f as 0.1 (its shortest form), not
+  // 0.10000000149011612; the stray byte 0xff as U+FFFD.
+  EXPECT_EQ(text(d.msg),
+            R"({"utime":-5,"n":1,"m":1,"v":[[1.5,-0.0]],"items":[{"a":-2,"s":["x",")" "\xef\xbf\xbd" R"("]}],)"
             R"("flag":true,"raw":[0,255,7,128],"f":0.1})");
+  EXPECT_TRUE(d.msg["utime"].is_number_integer());
+  EXPECT_EQ(static_cast<float>(d.msg["f"].get<double>()), 0.1f);
   EXPECT_EQ(d.consumed, kEncoded.size());
 }
 
@@ -73,24 +83,30 @@ TEST(LcmJson, WrongFingerprintAndBadLengthsAreErrors) {
   EXPECT_THROW(decode(r, *r.find("demo.outer_t"), bad.data(), bad.size()), DecodeError);
 }
 
-TEST(LcmJson, NonFiniteNumbersStayValidJson) {
-  std::string s;
-  append_double(s, NAN);
-  s += ',';
-  append_double(s, INFINITY);
-  s += ',';
-  append_float(s, -INFINITY);
-  s += ',';
-  append_double(s, 0.1);
-  s += ',';
-  append_double(s, 1e300);
-  EXPECT_EQ(s, R"("nan","inf","-inf",0.1,1e+300)");
-}
-
-TEST(LcmJson, StringsAreEscapedAndAlwaysValidUtf8) {
-  std::string s;
-  append_string(s, std::string("a\"b\\c\n\t\x01\x7f") + "\xc3\xa9" + "\xe2\x82\xac" + "\xc3" + "\xed\xa0\x80");
-  EXPECT_EQ(s, "\"a\\\"b\\\\c\\n\\t\\u0001\\u007f\xc3\xa9\xe2\x82\xac\\u00c3\\u00ed\\u00a0\\u0080\"");
+TEST(LcmJson, NonFiniteNumbersAreNullAndFloatsReadBackExactly) {
+  lcm_schema::Registry r;
+  r.add_text("package demo; struct f_t { float a[5]; double b[3]; }", "f.lcm");
+  r.finalize();
+  const float fs[5] = {NAN, INFINITY, -INFINITY, 3.4028235e38f, 1.17549435e-38f};
+  const double ds[3] = {NAN, 1e300, 0.1};
+  std::vector<uint8_t> bytes(8);
+  const uint64_t fp = r.fingerprint("demo.f_t");
+  for (int i = 0; i < 8; ++i) bytes[i] = static_cast<uint8_t>(fp >> (56 - 8 * i));
+  for (const float f : fs) {
+    uint32_t u;
+    std::memcpy(&u, &f, 4);
+    for (int i = 3; i >= 0; --i) bytes.push_back(static_cast<uint8_t>(u >> (8 * i)));
+  }
+  for (const double x : ds) {
+    uint64_t u;
+    std::memcpy(&u, &x, 8);
+    for (int i = 7; i >= 0; --i) bytes.push_back(static_cast<uint8_t>(u >> (8 * i)));
+  }
+  const Decoded d = decode(r, *r.find("demo.f_t"), bytes.data(), bytes.size());
+  EXPECT_EQ(text(d.msg), R"({"a":[null,null,null,3.4028235e+38,1.1754944e-38],"b":[null,1e+300,0.1]})");
+  const auto back = nlohmann::ordered_json::parse(text(d.msg));
+  EXPECT_EQ(static_cast<float>(back["a"][3].get<double>()), fs[3]);
+  EXPECT_EQ(static_cast<float>(back["a"][4].get<double>()), fs[4]);
 }
 
 TEST(LcmJson, FingerprintHelpers) {

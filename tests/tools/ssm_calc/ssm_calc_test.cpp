@@ -3,7 +3,7 @@
 // 560 case study (39.1/30.0/7.6 kg; 0.044 m/s at 130 N, 0.22 m/s at 660 N;
 // 0.65 m/s for 39.8 g), and stop positions generated from known t_r, a, t_d.
 #include <gtest/gtest.h>
-#include <json/json.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -49,12 +49,12 @@ CalcRun run(const std::string& args) {
   return r;
 }
 
-Json::Value parse(const std::string& text) {
-  Json::Value v;
-  Json::CharReaderBuilder b;
-  std::string errs;
-  std::istringstream in(text);
-  EXPECT_TRUE(Json::parseFromStream(b, in, &v, &errs)) << errs << "\n" << text;
+using Json = nlohmann::json;
+
+// The whole output is one JSON value (a parse error is a test failure, not a crash).
+Json parse(const std::string& text) {
+  Json v = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+  EXPECT_FALSE(v.is_discarded()) << text;
   return v;
 }
 
@@ -73,10 +73,10 @@ TEST(SsmCalcSeparation, WorkedExample) {
   EXPECT_NE(r.out.find("0.0250 m"), std::string::npos) << r.out;  // B = 0.25 / 10
   const CalcRun j = run("separation --kh 2.0 --kr 0.5 --tr 0.41 --a 5.0 --c 0.9 --json");
   ASSERT_EQ(j.exit_code, 0) << j.err;
-  const Json::Value v = parse(j.out);
-  EXPECT_NEAR(v["separation_m"].asDouble(), 2.15, 1e-9);
-  EXPECT_NEAR(v["t_b_s"].asDouble(), 0.1, 1e-12);
-  EXPECT_NEAR(v["braking_m"].asDouble(), 0.025, 1e-12);
+  Json v = parse(j.out);
+  EXPECT_NEAR(v["separation_m"].get<double>(), 2.15, 1e-9);
+  EXPECT_NEAR(v["t_b_s"].get<double>(), 0.1, 1e-12);
+  EXPECT_NEAR(v["braking_m"].get<double>(), 0.025, 1e-12);
 }
 
 TEST(SsmCalcSeparation, UsageErrors) {
@@ -89,35 +89,35 @@ TEST(SsmCalcSeparation, UsageErrors) {
 TEST(SsmCalcDanger, PumaPrincipalMasses) {
   const CalcRun r = run("danger --mass-matrix 7.7,-0.2,-1.8,-0.2,30,-0.3,-1.8,-0.3,39 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const Json::Value v = parse(r.out);
+  Json v = parse(r.out);
   ASSERT_EQ(v["principal_masses_kg"].size(), 3u);
-  EXPECT_NEAR(v["principal_masses_kg"][0].asDouble(), 39.1, 0.05);
-  EXPECT_NEAR(v["principal_masses_kg"][1].asDouble(), 30.0, 0.05);
-  EXPECT_NEAR(v["principal_masses_kg"][2].asDouble(), 7.6, 0.05);
+  EXPECT_NEAR(v["principal_masses_kg"][0].get<double>(), 39.1, 0.05);
+  EXPECT_NEAR(v["principal_masses_kg"][1].get<double>(), 30.0, 0.05);
+  EXPECT_NEAR(v["principal_masses_kg"][2].get<double>(), 7.6, 0.05);
   // Along x the effective mass lies between the smallest and largest principal mass.
-  EXPECT_GT(v["effective_mass_kg"].asDouble(), 7.6);
-  EXPECT_LT(v["effective_mass_kg"].asDouble(), 7.7);
+  EXPECT_GT(v["effective_mass_kg"].get<double>(), 7.6);
+  EXPECT_LT(v["effective_mass_kg"].get<double>(), 7.7);
 }
 
 TEST(SsmCalcDanger, PumaSpeedBoundsAndAdmissibleMasses) {
   const CalcRun r = run("danger --robot-mass 40 --human-mass 5 --stiffness 250000 --forces 130,660 "
                     "--speeds 0.044,0.2 --hic 250 --hic-duration 0.025 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const Json::Value v = parse(r.out);
-  EXPECT_NEAR(v["critical_accel_g"].asDouble(), 39.8, 0.05);
-  EXPECT_NEAR(v["max_speed_m_s"]["accel"].asDouble(), 0.65, 0.01);
-  EXPECT_NEAR(v["max_speed_m_s"]["force"].asDouble(), 0.044, 0.001);  // default F_c 130 N
+  Json v = parse(r.out);
+  EXPECT_NEAR(v["critical_accel_g"].get<double>(), 39.8, 0.05);
+  EXPECT_NEAR(v["max_speed_m_s"]["accel"].get<double>(), 0.65, 0.01);
+  EXPECT_NEAR(v["max_speed_m_s"]["force"].get<double>(), 0.044, 0.001);  // default F_c 130 N
   ASSERT_EQ(v["admissible"].size(), 2u);
-  EXPECT_NEAR(v["admissible"][0]["max_speed_m_s"].asDouble(), 0.044, 0.001);
-  EXPECT_NEAR(v["admissible"][1]["max_speed_m_s"].asDouble(), 0.22, 0.002);
+  EXPECT_NEAR(v["admissible"][0]["max_speed_m_s"].get<double>(), 0.044, 0.001);
+  EXPECT_NEAR(v["admissible"][1]["max_speed_m_s"].get<double>(), 0.22, 0.002);
   // At the speed the 130 N bound allows, the admissible mass is about the 40 kg used.
   const double v130 = 130.0 / (40.0 * std::sqrt(250000.0 / 40.0) * std::sqrt(40.0 / 45.0));
   EXPECT_NEAR(v130, 0.0436, 1e-4);
-  EXPECT_NEAR(v["admissible"][0]["mass_kg"][0].asDouble(), 40.0 * std::pow(v130 / 0.044, 2), 1.0);
+  EXPECT_NEAR(v["admissible"][0]["mass_kg"][0].get<double>(), 40.0 * std::pow(v130 / 0.044, 2), 1.0);
   // Faster means lighter.
-  EXPECT_LT(v["admissible"][0]["mass_kg"][1].asDouble(), v["admissible"][0]["mass_kg"][0].asDouble());
+  EXPECT_LT(v["admissible"][0]["mass_kg"][1].get<double>(), v["admissible"][0]["mass_kg"][0].get<double>());
   // ISO/TS 15066 two-body: v = F / sqrt(mu K), mu = 40 * 5 / 45.
-  EXPECT_NEAR(v["admissible"][0]["iso_max_speed_m_s"].asDouble(), 130.0 / std::sqrt(40.0 * 5.0 / 45.0 * 250000.0),
+  EXPECT_NEAR(v["admissible"][0]["iso_max_speed_m_s"].get<double>(), 130.0 / std::sqrt(40.0 * 5.0 / 45.0 * 250000.0),
               1e-6);
   // The text form prints the body-region table by default.
   const CalcRun t = run("danger --robot-mass 40");
@@ -163,12 +163,12 @@ TEST(SsmCalcTiming, RecoversKnownParametersWithinTheIntervals) {
   for (int sign : {-1, 1}) {
     const CalcRun r = run("timing --csv " + write_csv("stops.csv", synthetic_csv(sign)));
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    const Json::Value v = parse(r.out);
+    Json v = parse(r.out);
     for (const char* k : {"t_r_s", "t_r_ci_s", "a_m_s2", "a_ci_m_s2", "t_d_s", "t_d_ci_s", "coefficients"})
-      EXPECT_TRUE(v.isMember(k)) << k;
-    const double t_r = v["t_r_s"].asDouble(), t_r_ci = v["t_r_ci_s"].asDouble();
-    const double a = v["a_m_s2"].asDouble(), a_ci = v["a_ci_m_s2"].asDouble();
-    const double t_d = v["t_d_s"].asDouble(), t_d_ci = v["t_d_ci_s"].asDouble();
+      EXPECT_TRUE(v.contains(k)) << k;
+    const double t_r = v["t_r_s"].get<double>(), t_r_ci = v["t_r_ci_s"].get<double>();
+    const double a = v["a_m_s2"].get<double>(), a_ci = v["a_ci_m_s2"].get<double>();
+    const double t_d = v["t_d_s"].get<double>(), t_d_ci = v["t_d_ci_s"].get<double>();
     EXPECT_GT(t_r_ci, 0.0);
     EXPECT_LT(a_ci, 0.0);
     EXPECT_GT(t_d_ci, 0.0);
@@ -180,15 +180,15 @@ TEST(SsmCalcTiming, RecoversKnownParametersWithinTheIntervals) {
     EXPECT_GE(4.0, a + a_ci);
     EXPECT_NEAR(t_d, 0.08, 0.005) << sign;
     EXPECT_LE(0.08, t_d + t_d_ci);
-    EXPECT_EQ(v["beam_runs"].asInt(), 9);
-    EXPECT_EQ(v["paired_runs"].asInt(), 8);
-    EXPECT_EQ(v["travel_sign"].asInt(), sign);
+    EXPECT_EQ(v["beam_runs"].get<int>(), 9);
+    EXPECT_EQ(v["paired_runs"].get<int>(), 8);
+    EXPECT_EQ(v["travel_sign"].get<int>(), sign);
   }
   // A lower confidence gives narrower intervals.
   const std::string csv = write_csv("stops.csv", synthetic_csv(-1));
-  const Json::Value hi = parse(run("timing --csv " + csv).out);
-  const Json::Value lo = parse(run("timing --csv " + csv + " --confidence 0.9").out);
-  EXPECT_LT(lo["t_r_ci_s"].asDouble(), hi["t_r_ci_s"].asDouble());
+  Json hi = parse(run("timing --csv " + csv).out);
+  Json lo = parse(run("timing --csv " + csv + " --confidence 0.9").out);
+  EXPECT_LT(lo["t_r_ci_s"].get<double>(), hi["t_r_ci_s"].get<double>());
 }
 
 TEST(SsmCalcTiming, ClearErrors) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "retrack.hpp"
 #include "ssm/ground_truth_t.hpp"
@@ -195,9 +196,16 @@ TEST(TrackCompare, BothImplementationsSideBySideOnTheRetrackedLog) {
   EXPECT_EQ(r.channels[1].tracker_name, "pcl");
   const std::string table = tools::format_table(r, 0.5);
   EXPECT_NE(table.find("TRACKS_PCL"), std::string::npos);
-  const std::string json = tools::to_json(r, co);
-  EXPECT_NE(json.find("\"TRACKS_PCL\": {\"tracker_name\": \"pcl\""), std::string::npos) << json;
-  EXPECT_NE(json.find("\"mota\": "), std::string::npos);
+  const std::string text = tools::to_json(r, co);
+  nlohmann::json json = nlohmann::json::parse(text);
+  EXPECT_EQ(json["gate_m"], co.gate_m) << text;
+  EXPECT_EQ(json["truth_channel"], "GROUND_TRUTH");
+  ASSERT_EQ(json["channels"].size(), 2u);
+  nlohmann::json& pcl = json["channels"]["TRACKS_PCL"];
+  EXPECT_EQ(pcl["tracker_name"], "pcl");
+  EXPECT_EQ(pcl["mota"], r.channels[1].mot.mota);  // the double exactly
+  EXPECT_EQ(pcl["truth_objects"], 85);
+  EXPECT_EQ(pcl["processing_time_p99_us"], r.channels[1].processing_p99_us);
 }
 
 TEST(ReceiveClock, JitterBackIsCountedAndTimeNeverGoesBack) {

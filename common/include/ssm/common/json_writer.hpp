@@ -1,55 +1,37 @@
 #pragma once
-// A minimal streaming JSON writer: objects, arrays, strings, numbers, null.
-// Non-finite numbers and empty optionals are written as null (JSON has no NaN).
-// Two layouts: kIndented (one member per line, two spaces per level: the trial
-// report) and kInline (", " between members, all on one line unless
-// line_break() asks for a new one: e2e_latency's compact summary).
-#include <cstdint>
+// The project's JSON output conventions, on top of nlohmann::json
+// (docs/json.md). Every JSON the project writes is built as a Json value and
+// turned into text here, so every file follows the same rules:
+//  - members stay in the order they were added (ordered_json);
+//  - a number that is not finite (NaN, +-infinity) is written as null, and so
+//    is an empty std::optional: "a value that is not a number is null";
+//  - doubles in the shortest form that reads back to the same value,
+//    integers (int64 stamps) exactly;
+//  - text as UTF-8; a byte that is not valid UTF-8 becomes U+FFFD instead of
+//    an exception (a log or a path may hold anything).
+#include <nlohmann/json.hpp>
+
 #include <optional>
-#include <sstream>
 #include <string>
-#include <string_view>
-#include <vector>
 
 namespace ssm::common {
 
-class JsonWriter {
- public:
-  enum class Layout { kIndented, kInline };
-  explicit JsonWriter(Layout layout = Layout::kIndented) : layout_(layout) {}
+using Json = nlohmann::ordered_json;
 
-  JsonWriter& begin_object();
-  JsonWriter& end_object();
-  JsonWriter& begin_array();
-  JsonWriter& end_array();
-  JsonWriter& key(std::string_view k);
-  JsonWriter& value(std::string_view s);
-  JsonWriter& value(const char* s) { return value(std::string_view(s)); }
-  JsonWriter& value(double d);   // %.6g
-  JsonWriter& value(std::int64_t i);
-  JsonWriter& value(std::uint64_t i);
-  JsonWriter& value(int i) { return value(static_cast<std::int64_t>(i)); }
-  JsonWriter& value(bool b);
-  JsonWriter& value(std::optional<double> d) { return d ? value(*d) : null(); }
-  // A number with exactly `decimals` digits after the point (%.Nf).
-  JsonWriter& fixed(double d, int decimals);
-  JsonWriter& null();
-  // kInline: the next member or element starts a new line, indented one space
-  // per open container (so it lines up under the opening bracket). kIndented: no effect.
-  JsonWriter& line_break();
-  std::string str() const { return out_.str(); }
+// kCompact: one line, no spaces (JSON lines: ssm_logtool dump).
+// kIndented: one member per line, two spaces per level (files and --json output people also read).
+enum class JsonLayout { kCompact, kIndented };
 
- private:
-  void separate();
-  JsonWriter& close(char bracket);
-  Layout layout_;
-  std::ostringstream out_;
-  std::vector<bool> first_;   // per open container: nothing written yet
-  bool after_key_ = false;
-  bool line_break_ = false;
-};
-
-// s as a quoted JSON string: ", \ and control characters escaped.
-std::string json_escape(std::string_view s);
+// j as text, without a final newline.
+std::string json_text(const Json& j, JsonLayout layout);
 
 }  // namespace ssm::common
+
+// An empty optional is null; one with a value is that value.
+template <typename T>
+struct nlohmann::adl_serializer<std::optional<T>> {
+  template <typename BasicJson>
+  static void to_json(BasicJson& j, const std::optional<T>& v) {
+    if (v) j = *v; else j = nullptr;
+  }
+};

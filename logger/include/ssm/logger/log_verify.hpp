@@ -54,7 +54,7 @@ VerifyReport verify_log(const LogReader& reader, const logger::lcm_schema::Regis
 // A table, one row per channel and a total row.
 void print_verify(std::ostream& out, const VerifyReport& report);
 // {"log":"...","keys":N,"channels":[{"channel":"SCAN_A","messages":..,"valid":..,"unsigned":..,
-//  "invalid":..,"not_signed_type":..},...],"total":{...}} and a newline.
+//  "invalid":..,"not_signed_type":..},...],"total":{...}}, indented (docs/json.md), and a newline.
 void print_verify_json(std::ostream& out, const VerifyReport& report, std::string_view log, std::size_t keys);
 
 }  // namespace ssm::logger

@@ -1,15 +1,18 @@
 #pragma once
-// Schema-driven decoding of LCM payloads into JSON text, for any type the
-// registry knows. Every field appears under its .lcm name; arrays are JSON
-// arrays (nested for 2-D); byte arrays are arrays of 0..255; int64 values
-// are exact decimal integers. JSON has no NaN or infinity, so non-finite
-// floats are written as the strings "nan", "inf" and "-inf".
+// Schema-driven decoding of LCM payloads into JSON values, for any type the
+// registry knows. Every field appears under its .lcm name, in .lcm order;
+// arrays are JSON arrays (nested for 2-D); byte arrays are arrays of 0..255;
+// integers (int64 stamps too) are exact; a float is the double of its
+// shortest decimal form (so it is written as 0.1, not 0.10000000149011612).
+// Non-finite floats stay NaN / infinity in the value: written out they are
+// null (docs/json.md). Strings are kept as sent; the writer makes them UTF-8.
+#include <nlohmann/json.hpp>
+
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <string_view>
 
 #include "ssm/logger/lcm_schema.hpp"
 
@@ -33,7 +36,7 @@ std::optional<uint64_t> read_fingerprint(const uint8_t* data, std::size_t size);
 std::string fingerprint_hex(uint64_t fingerprint);  // "0x" + 16 hex digits
 
 struct Decoded {
-  std::string json;            // the "msg" object
+  nlohmann::ordered_json msg;  // the "msg" object
   std::size_t consumed = 0;    // bytes used, fingerprint included
 };
 
@@ -41,10 +44,5 @@ struct Decoded {
 // DecodeError on a wrong fingerprint, a short payload or a bad length.
 Decoded decode(const lcm_schema::Registry& registry, const lcm_schema::Struct& s,
                const uint8_t* data, std::size_t size);
-
-// JSON text helpers, also used for the envelope of each dumped event.
-void append_string(std::string& out, std::string_view s);  // quoted, escaped, valid UTF-8
-void append_double(std::string& out, double v);            // shortest round-trip form
-void append_float(std::string& out, float v);
 
 }  // namespace ssm::logger::lcm_json
