@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/health_test_util.hpp"
+#include "core/devices/cola_test_util.hpp"
 #include "ssm/common/auth_config.hpp"
 #include "ssm/common/clock.hpp"
 #include "ssm/common/signed_channel.hpp"
@@ -55,14 +56,7 @@ class TestScanner {
 
 // A 1081-beam scan k: ranges 1000 + k mm, measured at device time scan_us, sent at tx_us.
 std::string telegram(std::uint32_t k, std::uint32_t scan_us, std::uint32_t tx_us) {
-  cola::ScanTelegram t;
-  t.telegram_counter = t.scan_counter = k;
-  t.time_since_startup_us = scan_us;
-  t.time_of_transmission_us = tx_us;
-  t.scan_frequency = 2500;
-  cola::Channel d{"DIST1", 1.0f, 0.0f, -450000, 2500, std::vector<std::uint32_t>(1081, 1000 + k)};
-  t.channels16.push_back(d);
-  return cola::format_telegram(t);
+  return ssm::test::scan_telegram(k, scan_us, tx_us, 1081);
 }
 
 // The cell's demo key, as the launch files pass it (--key-file config/keys/demo_cell.key).

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "devices/cola_test_util.hpp"
 #include "ssm/core/devices/cola_a.hpp"
 
 namespace ssm::core {
@@ -24,13 +25,7 @@ ScannerSessionConfig config() {
 
 // A 3-beam scan k (ranges 1000 + k mm), measured at device time scan_us, sent at tx_us, 25 Hz.
 std::string telegram(std::uint32_t k, std::uint32_t scan_us, std::uint32_t tx_us) {
-  cola::ScanTelegram t;
-  t.telegram_counter = t.scan_counter = k;
-  t.time_since_startup_us = scan_us;
-  t.time_of_transmission_us = tx_us;
-  t.scan_frequency = 2500;
-  t.channels16.push_back({"DIST1", 1.0f, 0.0f, -450000, 2500, std::vector<std::uint32_t>(3, 1000 + k)});
-  return cola::format_telegram(t);
+  return test::scan_telegram(k, scan_us, tx_us, 3);
 }
 
 template <typename T>
