@@ -160,4 +160,18 @@ BridgeConfig load_bridge_config(const std::filesystem::path& file) {
   return cfg;
 }
 
+core::ControllerSessionConfig session_config(const BridgeConfig& cfg) {
+  core::ControllerSessionConfig s;
+  s.controller = cfg.controller_host + ":" + std::to_string(cfg.controller_port);
+  s.monitor_sender = cfg.monitor_sender();
+  s.robot_name = cfg.model.name;
+  s.njoints = cfg.model.dof();
+  s.heartbeat_period_us = cfg.heartbeat_period_us;
+  s.ack_timeout_us = cfg.ack_timeout_us;
+  s.controller_timeout_us = cfg.controller_timeout_us;
+  s.reconnect_min_us = cfg.reconnect_min_us;
+  s.reconnect_max_us = cfg.reconnect_max_us;
+  return s;
+}
+
 }  // namespace ssm::robot_bridge

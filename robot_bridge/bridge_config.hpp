@@ -18,6 +18,7 @@
 #include "ssm/core/cell/robot_model.hpp"
 #include "ssm/core/base/time.hpp"
 #include "ssm/core/cell/velocity_filter.hpp"
+#include "ssm/core/devices/controller_session.hpp"
 
 namespace ssm::robot_bridge {
 
@@ -66,6 +67,9 @@ std::optional<std::filesystem::path> robot_model_of_cell(const std::filesystem::
 // --cell FILE: replaces cfg's robot model by the one FILE names. Throws
 // config::ConfigError naming the file and the problem.
 void override_robot_model(BridgeConfig& cfg, const std::filesystem::path& cell_file);
+
+// The controller link's values (core::ControllerSession).
+core::ControllerSessionConfig session_config(const BridgeConfig& cfg);
 
 // Loads and validates a file; throws config::ConfigError listing every problem.
 BridgeConfig load_bridge_config(const std::filesystem::path& file);

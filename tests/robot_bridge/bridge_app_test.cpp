@@ -1,5 +1,7 @@
 // Process tests of robot_bridge: the real BridgeApp on memq:// LCM, a real TCP
 // connection to a FakeController played by the test, time from a ManualClock.
+// Two paths end to end; the link's decisions are unit-tested on
+// core::ControllerSession (tests/core/devices/controller_session_test.cpp).
 #include "robot_bridge/bridge_app.hpp"
 
 #include <gtest/gtest.h>
@@ -169,24 +171,36 @@ class BridgeTest : public ::testing::Test {
   double controller_time_s = 500.0;
 };
 
-TEST_F(BridgeTest, ConnectsStoppedAndStaysStoppedUntilTheMonitorSpeaks) {
+// The whole path over real TCP and LCM: connect, STOP first, HELLO; an
+// unsigned RESUME ignored and counted, the monitor's signed one forwarded;
+// STATE lines become signed ROBOT_STATE and ROBOT_CIRCLES (forward
+// kinematics); the wall clock stepping 0.5 s ahead moves the stamps at once
+// (below the controller-clock estimator's 1 s jump threshold: only mapping
+// onto the monotonic clock, then adding wall minus monotonic, does that) but
+// not the watchdog, which sends STOP after 100 ms of the monitor's silence on
+// the monotonic clock; all of it in the published HEALTH. (Every decision of the
+// link is unit-tested in tests/core/devices/controller_session_test.cpp.)
+TEST_F(BridgeTest, ConnectsForwardsTheMonitorsCommandsAndPublishesStates) {
   connect_ready();
-  // The first line on a new connection is a STOP (the robot stays stopped).
   ASSERT_FALSE(ctl.lines().empty());
   EXPECT_EQ(ctl.lines().front(), "STOP 1");
-  EXPECT_EQ(app->command().op, core::CommandOp::kStop);
   EXPECT_EQ(app->command().source, core::RobotCommand::Source::kStartup);
-}
 
-TEST_F(BridgeTest, StateBecomesRobotStateAndCirclesFromForwardKinematics) {
-  connect_ready();
+  command(core::CommandOp::kResume, /*sign=*/false);
+  pump(10);
+  EXPECT_EQ(ctl.commands(), std::vector<std::string>{"STOP"});
+  EXPECT_EQ(app->health().counter("rejected_unsigned"), 1.0);
+  EXPECT_EQ(app->health().counter("commands_ignored"), 1.0);
+  command(core::CommandOp::kResume);
+  ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
+  EXPECT_EQ(app->command().source, core::RobotCommand::Source::kMonitor);
+
   send_state(-0.5);
   ASSERT_TRUE(pump_until([&] { return circles.size() == 1; }));
   controller_time_s += 0.008;
   send_state(-0.496);  // 0.004 m in 8 ms: 0.5 m/s along +x
   ASSERT_TRUE(pump_until([&] { return circles.size() == 2; }));
   ASSERT_EQ(states.size(), 2u);
-
   const ssm::robot_state_t& st = states.back();
   EXPECT_EQ(st.seq, 2);
   EXPECT_EQ(st.njoints, 7);
@@ -195,12 +209,12 @@ TEST_F(BridgeTest, StateBecomesRobotStateAndCirclesFromForwardKinematics) {
   EXPECT_DOUBLE_EQ(st.speed_override, 1.0);
   EXPECT_EQ(st.motion_state, ssm::robot_state_t::MOTION_RUNNING);
   EXPECT_EQ(st.config_shoulder, 1);
-
+  EXPECT_GT(st.last_ack_seq, 0);
+  EXPECT_NEAR(static_cast<double>(st.utime - clock.now_utime()), 0.0, 20'000.0);
   const ssm::robot_circles_t& rc = circles.back();
   ASSERT_EQ(rc.ncircles, 4);
   EXPECT_EQ(rc.utime, st.utime);
-  const auto q = core::rail_joints_for_tcp_x(model, -0.496);
-  const auto expected = core::point_positions(model, *q);
+  const auto expected = core::point_positions(model, *core::rail_joints_for_tcp_x(model, -0.496));
   ASSERT_EQ(expected.size(), 4u);
   const char* names[] = {"tool", "forearm", "elbow", "base"};
   for (int i = 0; i < 4; ++i) {
@@ -213,220 +227,65 @@ TEST_F(BridgeTest, StateBecomesRobotStateAndCirclesFromForwardKinematics) {
     EXPECT_NEAR(rc.circles[i].vx_m_s, 0.5, 1e-6);
     EXPECT_NEAR(rc.circles[i].vy_m_s, 0.0, 1e-6);
   }
-  // The tool circle is the TCP itself (the model's tcp is the tool point).
-  EXPECT_NEAR(rc.circles[0].x_m, -0.496, 1e-6);
-  EXPECT_NEAR(rc.circles[0].y_m, 0.0, 1e-6);
-}
+  EXPECT_NEAR(rc.circles[0].x_m, -0.496, 1e-6);  // the tool circle is the TCP
 
-TEST_F(BridgeTest, SignedResumeIsForwarded) {
-  connect_ready();
+  // The monitor's last command, then the wall clock steps 0.5 s ahead.
   command(core::CommandOp::kResume);
-  ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
-  EXPECT_EQ(app->command().source, core::RobotCommand::Source::kMonitor);
-  EXPECT_EQ(app->health().counter("commands_accepted"), 1.0);
-}
-
-TEST_F(BridgeTest, UnsignedStaleReplayedAndForgedResumesAreRejectedAndReported) {
-  connect_ready();
-  command(core::CommandOp::kResume, /*sign=*/false);
-  command(core::CommandOp::kResume, true, kMonitor, 0.0, /*age_us=*/2'000'000);
-  core::AuthKey wrong = test_key();
-  wrong[0] ^= 0xff;
-  command(core::CommandOp::kResume, true, kMonitor, 0.0, 0, std::nullopt, wrong);
-  command(core::CommandOp::kResume, true, "intruder");
-  pump(10);
-  EXPECT_EQ(last_command(), "STOP");
-  EXPECT_EQ(ctl.commands().size(), 1u);  // only the connection's initial STOP
-
-  // A valid one, then the very same message again (a replay).
-  command(core::CommandOp::kResume, true, kMonitor, 0.0, 0, /*seq=*/500);
-  ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
-  command(core::CommandOp::kStop, true, kMonitor, 0.0, 0, 501);
-  ASSERT_TRUE(pump_until([&] { return last_command() == "STOP"; }));
-  command(core::CommandOp::kResume, true, kMonitor, 0.0, 0, /*seq=*/500);  // replayed seq
-  pump(10);
-  EXPECT_EQ(last_command(), "STOP");
-
-  auto& h = app->health();
-  EXPECT_EQ(h.counter("rejected_unsigned"), 1.0);
-  EXPECT_EQ(h.counter("rejected_out_of_window"), 1.0);
-  EXPECT_EQ(h.counter("rejected_bad_tag"), 1.0);
-  EXPECT_EQ(h.counter("rejected_unknown_sender"), 1.0);
-  EXPECT_EQ(h.counter("rejected_replayed"), 1.0);
-  EXPECT_EQ(h.counter("commands_ignored"), 5.0);
-  EXPECT_EQ(h.counter("commands_accepted"), 2.0);
-
-  // And they are in the published HEALTH.
-  clock.advance_us(200'000);
-  command(core::CommandOp::kStop, true, kMonitor, 0.0, 0, 502);
-  ASSERT_TRUE(pump_until([&] { return !health.empty() && find_metric(health.back(), "rejected_replayed") == 1.0; }));
-  EXPECT_EQ(metric(health.back(), "rejected_unsigned"), 1.0);
-  EXPECT_EQ(health.back().instance, "rail7");
-}
-
-TEST_F(BridgeTest, StopFromAnyoneIsObeyed) {
-  connect_ready();
-  command(core::CommandOp::kResume);
-  ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
-  command(core::CommandOp::kStop, /*sign=*/false, "operator");
-  ASSERT_TRUE(pump_until([&] { return last_command() == "STOP"; }));
-  EXPECT_EQ(app->command().source, core::RobotCommand::Source::kRestriction);
-  EXPECT_EQ(app->health().counter("commands_restriction"), 1.0);
-  EXPECT_EQ(app->health().counter("rejected_unsigned"), 1.0);  // counted, yet obeyed
-  EXPECT_EQ(app->health().counter("commands_ignored"), 0.0);
-  // The monitor's RESUME cannot lift it early.
-  advance_ms(40);
-  command(core::CommandOp::kResume);
-  pump(10);
-  EXPECT_EQ(last_command(), "STOP");
-}
-
-TEST_F(BridgeTest, MonitorSilenceLongerThanTheTimeoutSendsStop) {
-  connect_ready();
-  command(core::CommandOp::kResume);
-  ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
-  // 100 ms of silence is still within the timeout (heartbeats keep flowing).
+  clock.step_utime(500'000);
   for (int i = 0; i < 10; ++i) {
-    send_state(0.0);
-    advance_ms(10);
-  }
-  EXPECT_EQ(last_command(), "RESUME");
-  EXPECT_EQ(app->health().counter("watchdog_trips"), 0.0);
-  EXPECT_GE(ctl.lines().size(), 3u);  // HB lines went out
-  advance_ms(1);  // 101 ms
-  ASSERT_TRUE(pump_until([&] { return last_command() == "STOP"; }));
-  EXPECT_EQ(app->command().source, core::RobotCommand::Source::kWatchdog);
-  EXPECT_EQ(app->health().counter("watchdog_trips"), 1.0);
-  // The next valid command lets it move again.
-  command(core::CommandOp::kResume);
-  ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
-}
-
-// The watchdog runs on the monotonic clock: the host's wall clock stepping 10 s
-// back (which an epoch watchdog would read as 10 s of grace) or 10 s forward
-// (read as an instant timeout, and as a silent controller) while the monitor
-// falls silent changes nothing: STOP exactly after command_timeout (100 ms).
-// The published stamps follow the stepped wall clock.
-class BridgeWallStepTest : public BridgeTest, public ::testing::WithParamInterface<core::DurationUs> {};
-
-TEST_P(BridgeWallStepTest, StopsAfterTheTimeoutOnTheMonotonicClock) {
-  const core::DurationUs step_us = GetParam();
-  connect_ready();
-  for (int i = 0; i < 5; ++i) {  // the monitor's 20 Hz RESUMEs
-    send_state(0.0);
-    command(core::CommandOp::kResume);
-    advance_ms(50);
-    controller_time_s += 0.05;  // the controller's clock runs steadily
-  }
-  send_state(0.0);
-  command(core::CommandOp::kResume);  // the last one; the monitor falls silent
-  ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
-  clock.step_utime(step_us);
-  for (int i = 0; i < 10; ++i) {
-    send_state(0.0);
-    advance_ms(10);
     controller_time_s += 0.01;
+    send_state(-0.496);
+    advance_ms(10);
     ASSERT_EQ(last_command(), "RESUME") << "after " << (i + 1) * 10 << " ms";
   }
-  EXPECT_EQ(app->link(), BridgeApp::Link::kReady);
+  EXPECT_NEAR(static_cast<double>(states.back().utime - clock.now_utime()), 0.0, 20'000.0);
   advance_ms(1);  // 101 ms of monotonic time since the last command
   ASSERT_TRUE(pump_until([&] { return last_command() == "STOP"; }));
   EXPECT_EQ(app->command().source, core::RobotCommand::Source::kWatchdog);
-  EXPECT_EQ(app->health().counter("watchdog_trips"), 1.0);
   EXPECT_EQ(app->link(), BridgeApp::Link::kReady);
-  EXPECT_EQ(app->health().counter("disconnects"), 0.0);
-  // ROBOT_STATE is stamped on the (stepped) wall clock.
-  send_state(0.0);
-  const std::size_t n = states.size();
-  ASSERT_TRUE(pump_until([&] { return states.size() > n; }));
-  EXPECT_NEAR(static_cast<double>(states.back().utime - clock.now_utime()), 0.0, 20'000.0);
-  // The monitor speaks again (its stamps on the stepped clock too): it moves again.
-  command(core::CommandOp::kResume);
-  ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
-}
 
-// 0.5 s: below the controller-clock estimator's 1 s jump threshold, so only mapping onto the
-// monotonic clock (then adding wall minus monotonic) makes the stamps follow the step.
-INSTANTIATE_TEST_SUITE_P(BackAndForward, BridgeWallStepTest,
-                         ::testing::Values(-10'000'000, -500'000, 500'000, 10'000'000));
-
-TEST_F(BridgeTest, AfterItsOwnStallTheBridgeSendsTheCommandInForceAgain) {
-  connect_ready();
-  command(core::CommandOp::kResume);
-  ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
-  const std::size_t before = ctl.commands().size();
-  // The loop stalled for 200 ms (the controller's watchdog may have tripped);
-  // the monitor's command queued meanwhile arrives first.
   clock.advance_us(200'000);
-  send_state(0.0);
-  command(core::CommandOp::kResume);
-  ASSERT_TRUE(pump_until([&] { return ctl.commands().size() == before + 1; }));
-  EXPECT_EQ(last_command(), "RESUME");
-  EXPECT_EQ(app->health().counter("stall_resends"), 1.0);
-  // Regular heartbeats afterwards: no more re-sends.
-  for (int i = 0; i < 10; ++i) {
-    send_state(0.0);
-    if (i % 2 == 0) command(core::CommandOp::kResume);
-    advance_ms(20);
-  }
-  EXPECT_EQ(app->health().counter("stall_resends"), 1.0);
-  EXPECT_EQ(ctl.commands().size(), before + 1);
+  ASSERT_TRUE(pump_until([&] { return !health.empty() && find_metric(health.back(), "watchdog_trips") == 1.0; }));
+  const ssm::health_t& h = health.back();
+  EXPECT_EQ(h.instance, "rail7");
+  EXPECT_EQ(h.level, ssm::health_t::LEVEL_WARN);
+  EXPECT_EQ(metric(h, "connects"), 1.0);
+  EXPECT_EQ(metric(h, "connected"), 1.0);
+  EXPECT_EQ(metric(h, "states"), 12.0);
+  EXPECT_EQ(metric(h, "commands_accepted"), 2.0);
+  EXPECT_EQ(metric(h, "rejected_unsigned"), 1.0);
+  EXPECT_FALSE(find_metric(h, "disconnects"));
 }
 
-TEST_F(BridgeTest, SlowIsForwardedAsACapAndTheOverrideChecked) {
-  connect_ready();
-  command(core::CommandOp::kSlow, true, kMonitor, 0.25);
-  ASSERT_TRUE(pump_until([&] { return last_command() == "SLOW 0.25"; }));
-  pump(5);  // the ACK
-  // Program at 0.5 m/s: override min(1, 0.25 / 0.5) = 0.5 is right.
-  send_state(0.0, 0.5, 0.5, rl::Motion::kSlow);
-  // A program at 0.2 m/s is not slowed further: override 1 is right too.
-  send_state(0.0, 0.2, 1.0, rl::Motion::kRunning);
-  pump(10);
-  EXPECT_EQ(app->health().counter("override_violations"), 0.0);
-  // A controller that scales instead (or ignores the cap) is reported.
-  send_state(0.0, 0.5, 0.8, rl::Motion::kSlow);
-  ASSERT_TRUE(pump_until([&] { return app->health().counter("override_violations") == 1.0; }));
-  // A higher limit must be signed; an unsigned lower one restricts.
-  command(core::CommandOp::kSlow, false, "operator", 0.5);
-  pump(10);
-  EXPECT_EQ(last_command(), "SLOW 0.25");
-  EXPECT_EQ(app->health().counter("rejected_unsigned"), 1.0);
-  command(core::CommandOp::kSlow, false, "operator", 0.1);
-  ASSERT_TRUE(pump_until([&] { return last_command() == "SLOW 0.1"; }));
-}
-
-TEST_F(BridgeTest, MalformedControllerLinesAreCountedAndDropped) {
-  connect_ready();
-  const std::vector<std::string> bad = {
-      "GARBAGE 1 2 3\n",
-      "STATE 1 nan\n",
-      "STATE x 1 2 3\n",
-      "STATE 1 500.0 0 0 1.37 3.14 0 0 7 0 0 0 0 0 0\n",  // too few tokens
-      std::string("\x01\x02\xff\xfe binary\n"),
-      std::string(3000, 'A') + "\n",                        // over-long
-      "ACK\n",
-      "HELLO one two three\n",
-      "STATE 1 500.0 0 0 1.37 3.14 0 0 999999999999 0\n",   // huge count
-  };
-  for (const auto& b : bad) ctl.send(b);
-  // A line split across two writes is still one line.
-  const std::string good = rl::format(state_at(0.25));
-  ctl.send(good.substr(0, 20));
-  pump(3);
-  ctl.send(good.substr(20));
-  ASSERT_TRUE(pump_until([&] { return circles.size() == 1; }));
-  EXPECT_EQ(app->link(), BridgeApp::Link::kReady);
-  EXPECT_GE(app->health().counter("parse_errors"), static_cast<double>(bad.size()));
-  EXPECT_NEAR(circles.back().circles[0].x_m, 0.25, 1e-6);
-}
-
-TEST_F(BridgeTest, WrongJointCountClosesAndKeepsTheRobotStopped) {
+// A failure path over real TCP: a controller with another joint count is
+// closed on (the socket really shuts), the robot stays stopped, HEALTH says
+// ERROR; after the backoff the bridge connects again and starts with STOP.
+TEST_F(BridgeTest, WrongJointCountClosesAndReconnectsStopped) {
   ASSERT_TRUE(pump_until([&] { return ctl.connected() && app->link() == BridgeApp::Link::kAwaitingHello; }));
+  command(core::CommandOp::kResume);
   ctl.send("HELLO 1 other 6\n");
   ASSERT_TRUE(pump_until([&] { return app->link() == BridgeApp::Link::kWaiting; }));
+  ASSERT_TRUE(pump_until([&] { return !ctl.connected(); })) << "the bridge did not close the socket";
+  EXPECT_EQ(ctl.commands(), std::vector<std::string>{"STOP"});
   EXPECT_EQ(app->health().counter("protocol_errors"), 1.0);
-  EXPECT_EQ(app->command().op, core::CommandOp::kStop);
+  EXPECT_EQ(app->health().counter("disconnects"), 1.0);
+  const ssm::health_t h = app->health().snapshot(clock.now_utime(), clock.now_mono());
+  EXPECT_EQ(h.level, ssm::health_t::LEVEL_ERROR);
+  EXPECT_EQ(h.status_text, "controller waiting: controller robot 'other' has 6 joints, the model 'rail7' 7");
+  clock.advance_us(99'000);
+  pump(10);
+  EXPECT_FALSE(ctl.connected()) << "reconnected before the backoff";
+
+  ctl.clear_lines();
+  clock.advance_us(1'000);  // the backoff's 100 ms
+  ASSERT_TRUE(pump_until([&] { return ctl.connected() && !ctl.lines().empty(); }));
+  EXPECT_EQ(ctl.lines().front(), "STOP 1");
+  ctl.send("HELLO 1 rail7 7\n");
+  ASSERT_TRUE(pump_until([&] { return app->link() == BridgeApp::Link::kReady; }));
+  pump(10);
+  EXPECT_EQ(last_command(), "STOP") << "a new connection waits for the monitor's next command";
+  command(core::CommandOp::kResume);
+  ASSERT_TRUE(pump_until([&] { return last_command() == "RESUME"; }));
 }
 
 }  // namespace
