@@ -3,6 +3,7 @@
 # Two shortened nist_static_1.0 trials (26 s, two approaches each) with the real
 # pipeline, in this test's private network namespace:
 #
+# Times count from the monitor's first SSM_COMMAND (the trial's start).
 # Trial 1, an outsider (rogue_publisher) at 200 Hz, each message stamped 30 ms
 # ahead, unsigned / signed with a wrong key / validly signed under another name:
 #   6-10 s   "nobody here" on TRACKS and an empty OCCLUSION
@@ -41,8 +42,12 @@ run_trial() {  # OUTDIR
   (cd "$SRC" && launch_scripts/run_trial.sh "$work/scenario.yaml" "$1" --bin "$BIN" --mode static) \
     >"$work/$(basename "$1").run.log" 2>&1
 }
+# Attack times count from the monitor's first SSM_COMMAND: only the trial phase
+# has a monitor (the background phase's simulator also publishes GROUND_TRUTH,
+# and on a loaded machine that phase and the trial's start-up can outlast the
+# first 6 s, so the attack began before the monitor existed).
 rogue() {  # NAME ATTACK START END
-  start_bg --out "$1" "$BIN/rogue_publisher" --attack "$2" --key-file "$key" --wrong-key-file "$wrong" \
+  start_bg --out "$1" "$BIN/rogue_publisher" --attack "$2" --key-file "$key" --wrong-key-file "$wrong" --after-channel SSM_COMMAND \
     --start-s "$3" --end-s "$4"
 }
 dump() {  # OUT LOG
@@ -70,13 +75,13 @@ echo "== trial 2: trial 1's log replayed into the live cell; a second keyed trac
 # as they were recorded. rogue_publisher with --start-s = --end-s publishes
 # nothing: it only waits for the cell to start, plus that time.
 (
-  "$BIN/rogue_publisher" --attack robot --key-file "$key" --wrong-key-file "$wrong" --start-s 6 --end-s 6 >/dev/null &&
+  "$BIN/rogue_publisher" --attack robot --key-file "$key" --wrong-key-file "$wrong" --after-channel SSM_COMMAND --start-s 6 --end-s 6 >/dev/null &&
     exec "$BIN/ssm_replay" "$work/t1/trial.lcm" --start 8 --end 16 \
       --channels 'TRACKS|OCCLUSION|SCAN_left|SCAN_right|ROBOT_CIRCLES|ROBOT_STATE|SSM_COMMAND'
 ) >"$work/replay.out" 2>"$work/replay.err" &
 pids+=($!)
 (
-  "$BIN/rogue_publisher" --attack robot --key-file "$key" --wrong-key-file "$wrong" --start-s 17 --end-s 17 >/dev/null &&
+  "$BIN/rogue_publisher" --attack robot --key-file "$key" --wrong-key-file "$wrong" --after-channel SSM_COMMAND --start-s 17 --end-s 17 >/dev/null &&
     exec timeout -s INT 4 "$BIN/tracker" --config "$SRC/config/tracker/nist.yaml" --cell "$work/scenario.yaml" \
       --background "$work/t2/background.yaml"
 ) >"$work/tracker2.out" 2>"$work/tracker2.err" &
