@@ -2,7 +2,7 @@
 # run_trial.sh SCENARIO OUTDIR [--mode static|dynamic|directional] [--tracker NAME]
 #              [--frames N] [--bin DIR] [--launch FILE]
 #
-# One simulated trial end to end (SPEC section 12), inside a private network
+# One simulated trial end to end (docs/DESIGN.md#launch-scripts), inside a private network
 # namespace (created here unless already inside one):
 #   1. background: ssm_sim --empty + two scanner_drivers + tracker --record-background
 #   2. trial: ssm_logger, tracker, ssm_monitor, ssm_sim, scanner_drivers, robot_bridge

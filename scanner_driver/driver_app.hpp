@@ -1,6 +1,6 @@
 #pragma once
 // scanner_driver's app: keeps a CoLa-A stream from one scanner alive and
-// publishes every whole, valid scan as laser_scan_t (SPEC section 4).
+// publishes every whole, valid scan as laser_scan_t (scanner_driver/README.md).
 //
 // What the link decides is core::ScannerSession's (when to connect and
 // reconnect, what to send, what the bytes are, how scans are stamped, when a
@@ -33,7 +33,7 @@ struct DriverOptions {
   std::string channel;      // empty: SCAN_<id>
   std::string sender;       // empty: scanner_<id> (the name consumers accept on the channel)
   core::AuthKey key{};      // signs every scan (loaded from --key-file by main)
-  // Not on the command line (SPEC fixes it); documented in README.md.
+  // Fixed by design, not on the command line; documented in README.md.
   double health_rate_hz = 5.0;
   int connect_timeout_ms = 500;
   double backoff_initial_s = 0.1;

@@ -1,5 +1,5 @@
 // scanner_driver: one SICK CoLa-A scanner -> laser_scan_t on SCAN_<id>
-// (SPEC section 4). See scanner_driver/README.md.
+// (see scanner_driver/README.md).
 #include <lcm/lcm-cpp.hpp>
 #include <spdlog/spdlog.h>
 

@@ -1,4 +1,4 @@
-// ssm_sim: plays a scenario in real time (SPEC section 10). See sim/README.md.
+// ssm_sim: plays a scenario in real time (docs/DESIGN.md#simulator-and-trial-protocol). See sim/README.md.
 #include <lcm/lcm-cpp.hpp>
 #include <spdlog/spdlog.h>
 

@@ -1,6 +1,6 @@
 // ssm_monitor --config FILE [--mode static|dynamic|directional] [--tracks-channel CH]
 // ssm_monitor --print-schema
-// Speed and separation monitoring (SPEC section 7). See README.md.
+// Speed and separation monitoring (docs/DESIGN.md#separation-monitoring). See README.md.
 #include <spdlog/spdlog.h>
 
 #include <iostream>

@@ -1,4 +1,4 @@
-# tracker: scans -> TRACKS / OCCLUSION (SPEC section 5). The library holds
+# tracker: scans -> TRACKS / OCCLUSION (docs/DESIGN.md#tracker-pipeline). The library holds
 # everything but main() so that tests and ssm_retrack reuse the same engine.
 add_library(ssm_tracker_lib STATIC
   tracker_config.cpp lcm_convert.cpp frame_timer.cpp tracker_engine.cpp implementations.cpp

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   std::string impl_list;
   for (const auto& n : impls.names()) impl_list += (impl_list.empty() ? "" : ", ") + n;
   CLI::App app{
-      "SSM tracker (SPEC section 5): subscribes to SCAN_<id> of every scanner of the cell, publishes\n"
+      "SSM tracker (docs/DESIGN.md#tracker-pipeline): subscribes to SCAN_<id> of every scanner of the cell, publishes\n"
       "TRACKS (humans as circles with covariance, status OK/DEGRADED/FAULT), OCCLUSION (static and\n"
       "dynamic occluded polygons) and HEALTH. Refuses to start without a background recorded for the\n"
       "cell's scanner geometry; record one with --record-background FILE --frames N on an empty cell.\n"

@@ -1,4 +1,4 @@
-# Reference cell: the NIST SSM testbed geometry (SPEC section 10), robot frame, metres.
+# Reference cell: the NIST SSM testbed geometry (docs/DESIGN.md#simulator-and-trial-protocol), robot frame, metres.
 # The rail runs along x through y = 0 between two columns; a scanner stands at
 # each column base, facing the other; a conveyor's four legs stand at y 1.5..2.1.
 cell:

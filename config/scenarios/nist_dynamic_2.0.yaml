@@ -1,4 +1,4 @@
-# nist_dynamic_2.0: a NIST testbed trial (SPEC section 10) with the monitor in dynamic SSM
+# nist_dynamic_2.0: a NIST testbed trial (docs/DESIGN.md#simulator-and-trial-protocol) with the monitor in dynamic SSM
 # mode: the TCP shuttles between (-1, 0) and (1, 0) at 2.0 m/s while a mannequin
 # is pushed from 4 m toward the robot's path (to 0.7 m) and back, four times
 # (4 s each way at 0.825 m/s, 2 s pauses). The cell is the reference cell,

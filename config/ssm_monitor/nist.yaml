@@ -24,7 +24,7 @@ ssm_monitor:
     extra_margin_m: 0.3
     max_speed_m_s: 0.25
   occlusion:
-    policy: slow               # ignore | slow | stop (SPEC default slow)
+    policy: slow               # ignore | slow | stop (the design default: slow; docs/DESIGN.md#occlusion-policy)
     min_area_m2: 0.09          # smaller than a standing person's footprint (0.3 m x 0.3 m)
   # Hidden regions count only by their part inside this convex polygon: the
   # floor between the two scanners (x = +-2.3, in front of the columns at

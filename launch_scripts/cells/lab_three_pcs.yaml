@@ -1,4 +1,4 @@
-# Example: the cell on three lab machines (SPEC section 1 and 12). Edit users, hosts
+# Example: the cell on three lab machines (docs/DESIGN.md#scope, docs/DESIGN.md#launch-scripts). Edit users, hosts
 # and paths; every machine has the project built at the same path (or set root /
 # bin_dir per host). The safety path runs SCHED_FIFO (rt_priority, downstream
 # above upstream); the lab user needs an rtprio limit for that

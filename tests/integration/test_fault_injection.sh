@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fault injection during a simulated trial (SPEC section 13; issue 6 item 8), in the
+# Fault injection during a simulated trial (docs/DESIGN.md#reliability-and-security-rules), in the
 # private network namespace ctest gives us. The cell runs from
 # launch_scripts/cells/sim_trial.yaml (a copy with respawn: always for the
 # pipeline) on config/scenarios/test_fault_injection.yaml: the robot shuttles at

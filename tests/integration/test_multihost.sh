@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Multi-host test (issue 6 item 7): three network namespaces joined by a bridge act
+# Multi-host test: three network namespaces joined by a bridge act
 # as three lab machines, LCM multicast with ttl=1 between them:
 #   m1 (10.77.0.1): ssm_sim --bind 0.0.0.0, both scanner_drivers
 #   m2 (10.77.0.2): tracker, ssm_logger

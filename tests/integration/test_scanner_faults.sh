@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# scanner_driver under faults (SPEC sections 4 and 13), inside the private
+# scanner_driver under faults (scanner_driver/README.md, docs/DESIGN.md#reliability-and-security-rules), inside the private
 # network namespace (netns_run.sh):
 #  1. a hostile scanner (fake_cola_server.py) sends valid scans mixed with
 #     garbage, truncated, wrong-count, non-hex, huge-count, oversized and

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# One simulated NIST trial end to end with the real pipeline (issue 5's
-# integration test, issue 6's trial in CI): launch_scripts/run_trial.sh on
+# One simulated NIST trial end to end with the real pipeline (the trial that
+# runs in CI): launch_scripts/run_trial.sh on
 # nist_dynamic_1.0 shortened to its first two approaches (26 s): ssm_sim, two
 # scanner_drivers, tracker (legs), robot_bridge, ssm_monitor (dynamic), ssm_logger,
 # ssm_report. Expected: the runner exits 0; two close approach events, no failure, no

@@ -1,11 +1,11 @@
-// ssm_calc separation | danger | timing: the monitor's formulas by hand (SPEC section 11).
+// ssm_calc separation | danger | timing: the monitor's formulas by hand (docs/DESIGN.md#trial-report-and-analysis-tools).
 #include <iostream>
 
 #include "tools/ssm_calc/calc.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"ssm_calc: protective separation distance, danger index and stop-position timing\n"
-               "calibration (SPEC section 7), as the monitor computes them."};
+               "calibration (docs/DESIGN.md#separation-monitoring), as the monitor computes them."};
   app.require_subcommand(1);
   ssm::calc::SeparationArgs sep;
   ssm::calc::DangerArgs danger;

@@ -1,5 +1,5 @@
 #pragma once
-// Calibration commands (SPEC section 5):
+// Calibration commands (docs/DESIGN.md#tracker-pipeline):
 //  - scanners: where a source scanner really sits, by ICP of its background
 //    echoes (its own frame) onto a target scanner's background echoes (robot
 //    frame, through the target's pose in its background file), from the

@@ -10,7 +10,7 @@
 
 int main(int argc, char** argv) {
   using namespace ssm;
-  CLI::App app{"Calibration (SPEC section 5). Exit status: 0 good fit, 1 fit rejected, 2 bad input."};
+  CLI::App app{"Calibration (docs/DESIGN.md#tracker-pipeline). Exit status: 0 good fit, 1 fit rejected, 2 bad input."};
   app.require_subcommand(1);
   std::string log_level = "info";
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();

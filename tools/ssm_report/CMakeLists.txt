@@ -1,4 +1,4 @@
-# ssm_report: trial report (SPEC section 11). The library holds everything but
+# ssm_report: trial report (docs/DESIGN.md#trial-report-and-analysis-tools). The library holds everything but
 # main() so that tests/tools can drive it.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 add_library(ssm_report_lib STATIC log_inputs.cpp lcm_convert.cpp report.cpp plot.cpp)

@@ -6,7 +6,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "Trial report (SPEC section 11): finds each approach event in an LCM log from GROUND_TRUTH and\n"
+      "Trial report (docs/DESIGN.md#trial-report-and-analysis-tools): finds each approach event in an LCM log from GROUND_TRUTH and\n"
       "measures minimum distance, pause and contact thresholds, stop issue, stopping time and distance,\n"
       "speed at the contact threshold. Writes DIR/report.json and PNG plots.\n"
       "Exit status: 0 all events stopped before contact, 1 some event failed, 2 unreadable input."};

@@ -13,7 +13,7 @@
 int main(int argc, char** argv) {
   using namespace ssm;
   CLI::App app{
-      "Offline re-tracking (SPEC section 5): runs a tracker implementation in-process over an LCM log,\n"
+      "Offline re-tracking (docs/DESIGN.md#tracker-pipeline): runs a tracker implementation in-process over an LCM log,\n"
       "deterministically and as fast as the CPU allows, and writes OUT with every original event plus\n"
       "the new TRACKS and OCCLUSION (originals on those channels are replaced). Progress on stderr.\n"
       "Exit status: 0 done, 2 unusable input."};

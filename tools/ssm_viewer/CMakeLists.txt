@@ -1,4 +1,4 @@
-# ssm_viewer: live window and log rendering (SPEC section 11).
+# ssm_viewer: live window and log rendering (docs/DESIGN.md#trial-report-and-analysis-tools).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio highgui)
 add_library(ssm_viewer_lib STATIC render.cpp scene_builder.cpp log_render.cpp)
 target_include_directories(ssm_viewer_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})

@@ -11,7 +11,7 @@
 int main(int argc, char** argv) {
   using namespace ssm;
   CLI::App app{
-      "Tracker comparison (SPEC section 11): CLEAR MOT (MOTA, MOTP with a distance gate), IDF1, ID\n"
+      "Tracker comparison (docs/DESIGN.md#trial-report-and-analysis-tools): CLEAR MOT (MOTA, MOTP with a distance gate), IDF1, ID\n"
       "switches, false positives, misses and processing-time p50/p99 per TRACKS channel of a log against\n"
       "its ground truth; a table on stdout and optionally JSON. Exit status: 0 done, 2 unusable input."};
   tools::CompareOptions opt;

@@ -1,6 +1,6 @@
 #pragma once
 // track_compare: CLEAR MOT, IDF1 and processing-time percentiles of one or more
-// TRACKS channels of a log against its ground truth (SPEC section 11).
+// TRACKS channels of a log against its ground truth (docs/DESIGN.md#trial-report-and-analysis-tools).
 //
 // Alignment: every track list is one frame at its utime (the measurement time
 // of its scans); the truth there is interpolated linearly between the two

@@ -31,7 +31,7 @@ bool segment_crosses_boundary(Point2 a, Point2 b, const Polygon& poly) {
 }
 
 // Interior point: the mean of three consecutive vertices at a convex corner
-// (SPEC 9), taken at the corner whose triangle is largest. Any corner would do
+// (docs/DESIGN.md#occlusion-polygons), taken at the corner whose triangle is largest. Any corner would do
 // for an exact graph, but the graph's edges are shrunk chords while the range
 // test uses every beam: a tiny corner (two echoes on a leg) puts its mean in the
 // centimetre between chord and echoes, and a whole face in front of a person

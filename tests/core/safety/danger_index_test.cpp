@@ -12,7 +12,7 @@ MassMatrix3 puma_m_v() {
 }
 }  // namespace
 
-// SPEC 7: principal masses about 39.1, 30.0 and 7.6 kg. Check by hand: the
+// docs/DESIGN.md#danger-index: principal masses about 39.1, 30.0 and 7.6 kg. Check by hand: the
 // trace 76.7 equals their sum (39.1 + 30.0 + 7.6 = 76.7).
 TEST(DangerIndex, PumaPrincipalMasses) {
   const auto pm = principal_masses(puma_m_v());

@@ -6,7 +6,7 @@
 
 namespace ssm::core {
 
-// PUMA 560 case study of SPEC 7: M 40 kg, m 5 kg, K 250 kN/m.
+// PUMA 560 case study of docs/DESIGN.md#impact-model: M 40 kg, m 5 kg, K 250 kN/m.
 // By hand: w_n = sqrt(250000/40) = 79.057 rad/s, sqrt(M/(M+m)) = sqrt(40/45) = 0.94281.
 //   mass-spring force gain  F/v0 = 40 * 79.057 * 0.94281 = 2981.4 N per m/s
 //   -> 130 N: 0.0436 m/s ("about 0.044"), 660 N: 0.2214 m/s ("0.22")

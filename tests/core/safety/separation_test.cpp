@@ -6,7 +6,7 @@
 
 namespace ssm::core {
 
-// SPEC 7 worked example: K_H 2.0, K_R 0.5, T_R 0.41, A 5.0, C 0.9 -> S 2.15 m.
+// docs/DESIGN.md#protective-separation-distance worked example: K_H 2.0, K_R 0.5, T_R 0.41, A 5.0, C 0.9 -> S 2.15 m.
 // By hand: T_B = 0.5/5 = 0.1 s, K_H (T_R+T_B) = 2*0.51 = 1.02, K_R T_R = 0.205,
 // B = 0.25/10 = 0.025, C = 0.9: S = 2.15.
 TEST(Separation, WorkedExample) {

@@ -1,4 +1,4 @@
-// Occlusion polygons (SPEC 9) on hand-computed layouts. Two scanners face each
+// Occlusion polygons (docs/DESIGN.md#occlusion-polygons) on hand-computed layouts. Two scanners face each
 // other 4 m apart with three 45-degree beams each (so every echo has simple
 // coordinates), range_max = 5*sqrt(2): a beam without echo ends at (+-5, +-5)
 // relative to the scanner.

@@ -1,5 +1,5 @@
 // ssm_calc as a program: exit codes, printed values, JSON fields, error messages.
-// Expected numbers: the worked example of SPEC section 7 (S = 2.15 m), the PUMA
+// Expected numbers: the worked example of docs/DESIGN.md#protective-separation-distance (S = 2.15 m), the PUMA
 // 560 case study (39.1/30.0/7.6 kg; 0.044 m/s at 130 N, 0.22 m/s at 660 N;
 // 0.65 m/s for 39.8 g), and stop positions generated from known t_r, a, t_d.
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 #pragma once
 // The cell: static objects, scanners and the protected area, in the robot
-// frame. One schema shared by cell configurations and scenarios (SPEC 10).
+// frame. One schema shared by cell configurations and scenarios (docs/DESIGN.md#simulator-and-trial-protocol).
 //
 //   cell:
 //     name: nist_testbed                # optional

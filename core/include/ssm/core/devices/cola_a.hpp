@@ -1,6 +1,6 @@
 #pragma once
 // SICK CoLa-A (ASCII) LMDscandata telegrams, as sent by LMS1xx/LMS5xx/TiM
-// scanners (SPEC section 4): STX (0x02) <tokens separated by spaces> ETX (0x03),
+// scanners (scanner_driver/README.md): STX (0x02) <tokens separated by spaces> ETX (0x03),
 // numbers in hexadecimal. Pure: bytes in, values out; no sockets, no clocks.
 //
 // Supported subset: `sSN LMDscandata` / `sRA LMDscandata` scan data with every

@@ -2,7 +2,7 @@
 // A CoLa-A scan stream: bytes from a TCP connection in, whole decoded scans
 // out. Telegrams may arrive split across reads or several in one read; every
 // telegram that fails to frame, parse or decode is counted and skipped, so a
-// consumer only ever sees complete, count-checked scans (SPEC section 4).
+// consumer only ever sees complete, count-checked scans (scanner_driver/README.md).
 // Pure: no sockets, no clocks.
 #include <cstdint>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// Approach events of a trial, measured from ground truth (SPEC section 11).
+// Approach events of a trial, measured from ground truth (docs/DESIGN.md#trial-report-and-analysis-tools).
 //
 // An approach event is a stretch of time during which a human is close to the
 // robot's TCP. It starts at the first ground-truth sample whose TCP-to-nearest-

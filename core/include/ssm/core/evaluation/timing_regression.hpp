@@ -1,6 +1,6 @@
 #pragma once
-// Reaction time, deceleration and detection time from stop positions (SPEC
-// section 7). A stop is triggered at the same path point at speeds v_i = i V_100:
+// Reaction time, deceleration and detection time from stop positions
+// (docs/DESIGN.md#timing-regression). A stop is triggered at the same path point at speeds v_i = i V_100:
 //   beam (fast sensor) stops:  P_i = c0 - c1 i - c2 i^2,  t_r = c1 / V_100,  a = V_100^2 / (2 c2)
 //   sensor-minus-beam stop difference along the travel: e0 + t_d v  (slope t_d)
 // Units: speeds mm/s, positions mm, as in the CSV (header speed,beam_stop,sensor_stop;

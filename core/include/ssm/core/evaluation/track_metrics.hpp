@@ -1,6 +1,6 @@
 #pragma once
 // Multi-object tracking metrics of a tracker's output against ground truth,
-// frame by frame (SPEC section 11):
+// frame by frame (docs/DESIGN.md#trial-report-and-analysis-tools):
 //  - CLEAR MOT (Bernardin & Stiefelhagen 2008). Per frame, correspondences of
 //    the previous frame are kept while still within the gate; the remaining
 //    truth objects and hypotheses are matched by a globally optimal

@@ -1,5 +1,5 @@
 #pragma once
-// Productivity and overall figures of a trial, from ground truth (SPEC 11):
+// Productivity and overall figures of a trial, from ground truth (docs/DESIGN.md#trial-report-and-analysis-tools):
 // how far the TCP travelled, how long it ran at full speed, how close anyone came.
 #include <optional>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Danger index of SPEC section 7 (distance, force and acceleration indices,
+// Danger index of docs/DESIGN.md#danger-index (distance, force and acceleration indices,
 // weighted sum) and the effective mass it needs.
 //
 //   DI = a_d Di_d + a_f Di_f + a_a Di_a   (safe while DI <= 1)

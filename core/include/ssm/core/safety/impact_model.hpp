@@ -1,6 +1,6 @@
 #pragma once
 // Impact of a robot of effective mass M (kg) on a body part of mass m (kg)
-// through an interface of stiffness K (N/m) at speed v0 (m/s), SPEC section 7.
+// through an interface of stiffness K (N/m) at speed v0 (m/s), docs/DESIGN.md#impact-model.
 //
 // Mass-spring model (the danger-index paper):
 //   w_n = sqrt(K / M)
@@ -61,7 +61,7 @@ struct BodyRegionLimit {
   std::string basis;  // "pain", "fracture", "standard"
 };
 
-// Critical forces of SPEC section 7: pain thresholds (head 130 N, hand 140 N,
+// Critical forces of docs/DESIGN.md#impact-model: pain thresholds (head 130 N, hand 140 N,
 // arm 180 N, back 240 N), maxilla fracture 660 N, the 150 N limit of the standard.
 const std::vector<BodyRegionLimit>& body_region_limits();
 // Nullptr when the region is not in the table.

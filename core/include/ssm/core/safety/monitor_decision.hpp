@@ -1,5 +1,5 @@
 #pragma once
-// The monitor's decision as a pure function (SPEC section 7):
+// The monitor's decision as a pure function (docs/DESIGN.md#separation-monitoring):
 //   (config, tracks, robot circles, occlusion map, now, previous state)
 //     -> (command in force, every pair explained, next state)
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Occluded regions as threats (SPEC section 7): a hidden region inside the
+// Occluded regions as threats (docs/DESIGN.md#occlusion-policy): a hidden region inside the
 // protected area may hold a person. The monitor places an unseen person at
 // the region's point nearest to each robot circle and evaluates S for it with
 // the static human speed (nothing is measured about an unseen person) and

@@ -1,5 +1,5 @@
 #pragma once
-// The protective separation distance of SPEC section 7 (ISO/TS 15066 form):
+// The protective separation distance of docs/DESIGN.md#protective-separation-distance (ISO/TS 15066 form):
 //
 //   S = K_H (T_R + T_B) + K_R T_R + B + C,   T_B = K_R / A,   B = K_R^2 / (2 A)
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Slow is a speed cap, not a scale (SPEC section 6): under a limit the
+// Slow is a speed cap, not a scale (robot_bridge/README.md): under a limit the
 // override is min(1, limit / programmed speed), so a program that is already
 // slower than the cap is not slowed further.
 #include <algorithm>

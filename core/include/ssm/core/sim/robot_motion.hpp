@@ -1,7 +1,7 @@
 #pragma once
 // The simulated robot controller's motion: a TCP shuttling on a straight line
 // between two points with a trapezoidal speed profile, obeying STOP / SLOW /
-// RESUME as SSM assumes (SPEC sections 6 and 10). Pure: time is an argument.
+// RESUME as SSM assumes (robot_bridge/README.md, docs/DESIGN.md#simulator-and-trial-protocol). Pure: time is an argument.
 //
 // - Starts stopped at `from`, until the first slow() or resume().
 // - stop(t): the speed is held for reaction_s, then the TCP decelerates at

@@ -1,5 +1,5 @@
 #pragma once
-// A simulator scenario (SPEC section 10): the cell, the robot and its program,
+// A simulator scenario (docs/DESIGN.md#simulator-and-trial-protocol): the cell, the robot and its program,
 // and the humans with their time-keyed paths.
 //
 //   name: nist_static_0.5

@@ -1,5 +1,5 @@
 #pragma once
-// Occlusion polygons (SPEC section 9): regions of the protected area that no
+// Occlusion polygons (docs/DESIGN.md#occlusion-polygons): regions of the protected area that no
 // scanner can see.
 //  1. Per scanner a graph: every reflected point is a node in insertion
 //     order (a beam without echo counts as a point at range_max: the scanner
