@@ -14,6 +14,7 @@
 namespace ssm::logger {
 namespace {
 
+using testing::RawEvent;
 using testing::TempDir;
 
 TEST(LogWriter, WritesAFileLcmLogFileReads) {
@@ -86,14 +87,8 @@ TEST(LogWriter, SplitRefusesExistingParts) {
   EXPECT_EQ(part_path("/x/f.lcm", false, 1), std::filesystem::path("/x/f.lcm"));
 }
 
-}  // namespace
-}  // namespace ssm::logger
-
-namespace ssm::logger {
-namespace {
-
 TEST(LogWriter, ARotationThatFailsKeepsWritingTheCurrentPart) {
-  testing::TempDir dir;
+  TempDir dir;
   testing::write_bytes(dir / "s.lcm.0002", {'x'});
   const std::vector<uint8_t> payload(72, 9);
   LogWriter w(dir / "s.lcm", 150);
@@ -103,15 +98,6 @@ TEST(LogWriter, ARotationThatFailsKeepsWritingTheCurrentPart) {
   w.flush();
   EXPECT_EQ(LogReader(dir / "s.lcm.0001").size(), 4u);
 }
-
-}  // namespace
-}  // namespace ssm::logger
-
-namespace ssm::logger {
-namespace {
-
-using testing::RawEvent;
-using testing::TempDir;
 
 // Events of every size class: empty, small, larger than a small buffer.
 std::vector<RawEvent> mixed_events() {
