@@ -9,7 +9,8 @@
 #   behind: the drivers look 0.3 s ahead to the tracker, which faults every
 #           TRACKS list naming the scanner's clock skew; the monitor stops on it.
 # Either way stale tracks are never taken as fresh: every monitor command from
-# 2 s into the cell on is a STOP naming the clock skew, the robot is at rest.
+# 2 s into the cell to the simulator's end is a STOP naming the clock skew,
+# the robot is at rest.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 need_bins fail ssm_sim scanner_driver tracker robot_bridge ssm_monitor ssm_logger ssm_report ssm_logtool
@@ -42,12 +43,13 @@ events = [json.loads(l) for l in open(sys.argv[1])]
 needle = sys.argv[2]
 gt = [e for e in events if e["channel"] == "GROUND_TRUTH"]
 t0 = gt[0]["utime"]  # the cell's start
+t_end = gt[-1]["utime"]  # its end: then the scans stop, and silence (not skew) is the reason
 def check(ok, what):
     print(("ok   " if ok else "FAIL ") + what)
     if not ok: sys.exit(1)
 cmds = [e["msg"] for e in events if e["channel"] == "SSM_COMMAND" and e["msg"]["sender"] == "ssm_monitor"
-        and e["utime"] > t0 + 2_000_000 and "shutting down" not in e["msg"]["reason"]]
-check(len(cmds) > 50, f"{len(cmds)} monitor commands from 2 s into the cell on")
+        and t0 + 2_000_000 < e["utime"] <= t_end and "shutting down" not in e["msg"]["reason"]]
+check(len(cmds) > 50, f"{len(cmds)} monitor commands from 2 s into the cell to its end")
 bad = [m for m in cmds if m["op"] != 2 or needle not in m["reason"]]
 check(not bad, f"every one STOP naming \"{needle}\"" + (f" (an exception: {bad[0]['reason']})" if bad else
       f" ({cmds[-1]['reason'][:120]})"))
