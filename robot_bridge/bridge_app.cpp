@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "robot_bridge/lcm_convert.hpp"
+#include "ssm/common/lcm_decode.hpp"
 #include "ssm/common/command_codec.hpp"
 
 namespace ssm::robot_bridge {
@@ -68,7 +69,7 @@ void BridgeApp::update_command(TimeUs now) { execute(session_.tick(now, gate_.co
 void BridgeApp::on_command_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   const TimeUs now = clock_.now_mono();
   ssm::ssm_command_t msg;
-  if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
+  if (!common::decode_lcm(msg, rbuf->data, rbuf->data_size)) {
     health_.count("decode_errors");
     if (log_limit_.allow("decode", now))
       spdlog::warn("{}: cannot decode ssm_command_t ({} bytes)", channel, rbuf->data_size);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "ssm/common/lcm_decode.hpp"
 #include "ssm/common/command_codec.hpp"
 #include "ssm/core/safety/command_gate.hpp"
 #include "ssm/health_t.hpp"
@@ -88,7 +89,7 @@ std::optional<core::TimeUs> MonitorApp::admit(common::SignedInput& in, const lcm
 template <typename Msg, typename Input>
 void MonitorApp::on_input(const lcm::ReceiveBuffer* rbuf, const std::string& channel, Slot<Input>& slot) {
   Msg msg;
-  if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
+  if (!common::decode_lcm(msg, rbuf->data, rbuf->data_size)) {
     health_.count("decode_errors");
     if (log_limit_.allow(slot.name, clock_.now_mono()))
       spdlog::warn("{}: cannot decode {} ({} bytes): ignored, the held data ages", channel, Msg::getTypeName(),

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "lcm_convert.hpp"
+#include "ssm/common/lcm_decode.hpp"
 #include "ssm/common/process.hpp"
 #include "tracker_app.hpp"
 
@@ -28,7 +29,7 @@ BackgroundRecording::~BackgroundRecording() {
 
 void BackgroundRecording::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   ssm::laser_scan_t msg;
-  if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
+  if (!common::decode_lcm(msg, rbuf->data, rbuf->data_size)) {
     ++rejected_;
     health_.count("decode_errors");
     spdlog::warn("{}: message does not decode as laser_scan_t", channel);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "ssm/common/lcm_decode.hpp"
 #include "ssm/common/process.hpp"
 
 namespace ssm::tracker {
@@ -61,7 +62,7 @@ TrackerApp::~TrackerApp() {
 void TrackerApp::on_message(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   const core::TimeUs now_mono = clock_.now_mono();
   ssm::laser_scan_t msg;
-  if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
+  if (!common::decode_lcm(msg, rbuf->data, rbuf->data_size)) {
     engine_.on_decode_error(channel);
     return;
   }

@@ -1,5 +1,6 @@
 #include "ssm/logger/resign.hpp"
 
+#include <exception>
 #include <cmath>
 
 #include "ssm/common/signed_channel.hpp"
@@ -49,7 +50,11 @@ template <typename Msg>
 Resigner::Result Resigner::redo(const uint8_t* data, std::size_t size, const ReplayTimeMap& map,
                                 core::TimeUs now_utime) {
   Msg m;
-  const int n = m.decode(data, 0, static_cast<int>(size));
+  int n = -1;
+  try {
+    n = m.decode(data, 0, static_cast<int>(size));
+  } catch (const std::exception&) {  // a negative array length (see common/lcm_decode.hpp)
+  }
   if (n < 0 || static_cast<std::size_t>(n) != size) return Result::kDecodeError;
   move_stamps(m, map);
   auto [it, fresh] = seq_.try_emplace(m.sender, first_seq_);

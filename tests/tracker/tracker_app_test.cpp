@@ -120,6 +120,24 @@ TEST(TrackerApp, UndecodableScanMessageIsCountedNotACrash) {
   EXPECT_EQ(app.engine().counters().at("decode_errors"), 1.0);
 }
 
+TEST(TrackerApp, ANegativeArrayLengthFromAnyoneIsADecodeErrorNotACrash) {
+  // Decoding comes before the signature check, so this needs no key: lcm-gen's
+  // decode throws on it (tests/common/lcm_decode_test.cpp), the app must not.
+  lcm::LCM lcm("memq://");
+  common::ManualClock clock;
+  const auto cfg = test::nist_config();
+  tracker::TrackerApp app(lcm, clock, cfg, test::empty_background(cfg.cell),
+                          tracker::tracker_implementations().create("legs", cfg.pipeline.cluster));
+  ssm::laser_scan_t m{};
+  m.scanner_id = "left";
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(m.getEncodedSize()));
+  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  bytes[77] = bytes[78] = bytes[79] = bytes[80] = 0xFF;  // nranges = -1 (offset: lcm_decode_test.cpp)
+  lcm.publish("SCAN_left", bytes.data(), static_cast<unsigned>(bytes.size()));
+  EXPECT_NO_THROW(app.step(0));
+  EXPECT_EQ(app.engine().counters().at("decode_errors"), 1.0);
+}
+
 // The app with both scanners' drivers signing, frames every 40 ms.
 struct AppFixture {
   AppFixture()

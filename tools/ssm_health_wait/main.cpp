@@ -12,6 +12,7 @@
 #include <map>
 #include <string>
 
+#include "ssm/common/lcm_decode.hpp"
 #include "ssm/common/clock.hpp"
 #include "ssm/common/process.hpp"
 #include "ssm/health_t.hpp"
@@ -32,7 +33,7 @@ struct Listener {
   long decode_errors = 0;
   void on(const lcm::ReceiveBuffer* rb, const std::string&) {
     ssm::health_t h;
-    if (h.decode(rb->data, 0, static_cast<int>(rb->data_size)) < 0) {
+    if (!ssm::common::decode_lcm(h, rb->data, rb->data_size)) {
       ++decode_errors;
       return;
     }

@@ -1,3 +1,4 @@
+#include "ssm/common/lcm_decode.hpp"
 #include "log_inputs.hpp"
 
 #include <lcm/lcm-cpp.hpp>
@@ -12,7 +13,7 @@ namespace {
 
 template <class Msg>
 bool decode(const lcm::LogEvent& ev, Msg& m) {
-  return m.decode(ev.data, 0, static_cast<int>(ev.datalen)) >= 0;
+  return common::decode_lcm(m, ev.data, static_cast<std::size_t>(ev.datalen));
 }
 
 template <class T>

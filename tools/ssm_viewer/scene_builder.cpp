@@ -1,3 +1,4 @@
+#include "ssm/common/lcm_decode.hpp"
 #include "scene_builder.hpp"
 
 #include <algorithm>
@@ -46,7 +47,7 @@ void SceneBuilder::on_scan(const ssm::laser_scan_t& m) {
 
 template <class Msg>
 static bool decode_into(const void* data, int size, Msg& m) {
-  return m.decode(data, 0, size) >= 0;
+  return size >= 0 && common::decode_lcm(m, data, static_cast<std::size_t>(size));
 }
 
 bool SceneBuilder::on_message(const std::string& ch, const void* data, int size) {

@@ -1,3 +1,4 @@
+#include "ssm/common/lcm_decode.hpp"
 #include "track_compare.hpp"
 
 #include <algorithm>
@@ -73,7 +74,7 @@ CompareResult compare_tracks(const std::filesystem::path& path, const CompareOpt
     const auto ev = log.event(e);
     if (ev.channel == opt.truth_channel) {
       ssm::ground_truth_t g;
-      if (g.decode(ev.data, 0, static_cast<int>(ev.size)) < 0) {
+      if (!common::decode_lcm(g, ev.data, ev.size)) {
         ++res.truth_decode_errors;
         continue;
       }
@@ -100,7 +101,7 @@ CompareResult compare_tracks(const std::filesystem::path& path, const CompareOpt
     for (const auto& [unused, e] : lists[ch]) {
       const auto ev = log.event(e);
       ssm::track_list_t m;
-      if (m.decode(ev.data, 0, static_cast<int>(ev.size)) < 0) {
+      if (!common::decode_lcm(m, ev.data, ev.size)) {
         ++cr.decode_errors;
         continue;
       }
