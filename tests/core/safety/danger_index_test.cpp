@@ -28,7 +28,7 @@ TEST(DangerIndex, PumaPrincipalMasses) {
 
 TEST(DangerIndex, EffectiveMassIsBoundedByThePrincipalMasses) {
   const auto pm = principal_masses(puma_m_v());
-  for (const Eigen::Vector3d u : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(0.3, -2, 1)}) {
+  for (const Eigen::Vector3d& u : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(0.3, -2, 1)}) {
     const double m_u = *effective_mass_kg(puma_m_v(), u);
     EXPECT_LE(m_u, pm->masses_kg(0) + 1e-9);
     EXPECT_GE(m_u, pm->masses_kg(2) - 1e-9);
