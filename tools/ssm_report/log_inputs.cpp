@@ -1,4 +1,3 @@
-#include "ssm/common/lcm_decode.hpp"
 #include "log_inputs.hpp"
 
 #include <lcm/lcm-cpp.hpp>
@@ -7,6 +6,7 @@
 #include <stdexcept>
 
 #include "lcm_convert.hpp"
+#include "ssm/common/lcm_decode.hpp"
 
 namespace ssm::tools {
 namespace {

@@ -1,9 +1,11 @@
-#include "ssm/common/lcm_decode.hpp"
 #include "scene_builder.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "ssm/common/lcm_decode.hpp"
+#include "ssm/core/safety/monitor_config.hpp"
 
 namespace ssm::tools {
 
@@ -137,8 +139,7 @@ Scene SceneBuilder::scene(core::TimeUs now, core::TimeUs start) const {
     s.lamp = st.state == ssm::ssm_status_t::STATE_RUN    ? Lamp::run
              : st.state == ssm::ssm_status_t::STATE_SLOW ? Lamp::slow
                                                           : Lamp::stop;  // unknown state: shown as stop
-    static const char* modes[] = {"static", "dynamic", "directional"};
-    s.mode = st.mode >= 0 && st.mode <= 2 ? modes[st.mode] : "?";
+    s.mode = std::string(core::kSeparationModeNames.name(static_cast<core::SeparationMode>(st.mode)));  // "?" if unknown
     s.reason = st.reason;
     if (st.state == ssm::ssm_status_t::STATE_SLOW) s.speed_limit_m_s = st.speed_limit_m_s;
     if (std::isfinite(st.min_margin_m) && !st.pairs.empty()) s.min_margin_m = st.min_margin_m;

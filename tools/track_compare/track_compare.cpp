@@ -1,4 +1,3 @@
-#include "ssm/common/lcm_decode.hpp"
 #include "track_compare.hpp"
 
 #include <algorithm>
@@ -6,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "ssm/common/lcm_decode.hpp"
 #include "ssm/common/json_writer.hpp"
 #include "ssm/ground_truth_t.hpp"
 #include "ssm/logger/log_reader.hpp"
