@@ -1,4 +1,5 @@
 #include "ssm/core/devices/controller_session.hpp"
+#include "devices/session_test_util.hpp"
 
 #include <gtest/gtest.h>
 
@@ -46,22 +47,15 @@ rl::State state(std::int64_t seq, double time_s, double speed = 0.5, double over
   return s;
 }
 
-template <typename T>
-std::vector<T> all(const Session::Actions& actions) {
-  std::vector<T> out;
-  for (const auto& a : actions)
-    if (const T* t = std::get_if<T>(&a)) out.push_back(*t);
-  return out;
-}
 // The lines sent, without '\n'.
 std::vector<std::string> lines(const Session::Actions& actions) {
   std::vector<std::string> out;
-  for (const auto& s : all<Session::SendLine>(actions)) out.push_back(s.text.substr(0, s.text.size() - 1));
+  for (const auto& s : test::actions_of<Session::SendLine>(actions)) out.push_back(s.text.substr(0, s.text.size() - 1));
   return out;
 }
 std::vector<std::string> logs(const Session::Actions& actions) {
   std::vector<std::string> out;
-  for (const auto& l : all<Session::Log>(actions)) out.push_back(l.text);
+  for (const auto& l : test::actions_of<Session::Log>(actions)) out.push_back(l.text);
   return out;
 }
 using Lines = std::vector<std::string>;
@@ -74,7 +68,7 @@ class ControllerSessionTest : public ::testing::Test {
   Session::Actions ack(std::int64_t seq) { return line("ACK " + std::to_string(seq) + " OK"); }
   // tick -> Connect -> connected (STOP 1); then the ACK of STOP 1.
   void connect() {
-    ASSERT_EQ(all<Session::Connect>(tick()).size(), 1u);
+    ASSERT_EQ(test::actions_of<Session::Connect>(tick()).size(), 1u);
     ASSERT_EQ(lines(s.on_connected(now)), Lines{"STOP 1"});
     ack(1);
   }
@@ -105,8 +99,8 @@ TEST_F(ControllerSessionTest, ConnectsSendsStopFirstAndTheCommandInForceAfterHel
   a = s.on_connected(now);
   EXPECT_EQ(s.link(), Session::Link::kAwaitingHello);
   EXPECT_EQ(logs(a), Lines{"connected to the controller at 10.0.0.2:30002"});
-  ASSERT_EQ(all<Session::RequireFreshCommand>(a).size(), 1u);
-  EXPECT_EQ(all<Session::RequireFreshCommand>(a)[0].reason,
+  ASSERT_EQ(test::actions_of<Session::RequireFreshCommand>(a).size(), 1u);
+  EXPECT_EQ(test::actions_of<Session::RequireFreshCommand>(a)[0].reason,
             "connected to the controller: STOP until the next valid command from ssm_monitor");
   EXPECT_EQ(lines(a), Lines{"STOP 1"});
   EXPECT_EQ(s.counter("connects"), 1u);
@@ -139,16 +133,16 @@ TEST_F(ControllerSessionTest, EveryNewConnectionStaysStoppedUntilTheMonitorSpeak
   // The controller drops the connection: reconnect after the minimum backoff
   // (HELLO reset it), seq from 1 again, STOP first and the gate told to wait.
   auto a = s.on_disconnected("10.0.0.2:30002: closed by the peer", now);
-  EXPECT_EQ(all<Session::Disconnect>(a).size(), 1u);
+  EXPECT_EQ(test::actions_of<Session::Disconnect>(a).size(), 1u);
   EXPECT_EQ(logs(a), Lines{"controller connection lost: 10.0.0.2:30002: closed by the peer; reconnecting in 100 ms"});
   EXPECT_EQ(s.counter("disconnects"), 1u);
   EXPECT_FALSE(s.sent_command());
   now += 99 * kMs;
   EXPECT_TRUE(tick().empty());
   now += kMs;
-  EXPECT_EQ(all<Session::Connect>(tick()).size(), 1u);
+  EXPECT_EQ(test::actions_of<Session::Connect>(tick()).size(), 1u);
   a = s.on_connected(now);
-  EXPECT_EQ(all<Session::RequireFreshCommand>(a).size(), 1u);
+  EXPECT_EQ(test::actions_of<Session::RequireFreshCommand>(a).size(), 1u);
   EXPECT_EQ(lines(a), Lines{"STOP 1"});
   // The gate now says STOP (start-up) until the monitor's next command.
   command = kStartupStop;
@@ -167,7 +161,7 @@ TEST_F(ControllerSessionTest, StateIsPublishedWithItsSampleTimeOnTheMonotonicClo
   now = kT0 + 2 * kMs;
   const rl::State first = state(1, 500.0);
   auto a = line(rl::format(first));
-  auto p = all<Session::PublishState>(a);
+  auto p = test::actions_of<Session::PublishState>(a);
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0].state, first);
   EXPECT_EQ(p[0].controller_us, 500'000'000);
@@ -180,24 +174,24 @@ TEST_F(ControllerSessionTest, StateIsPublishedWithItsSampleTimeOnTheMonotonicClo
   // the sample time, not the arrival (the offset may drift up by 100 ppm of
   // 8 ms = 0.8 -> 1 µs).
   now = kT0 + 13 * kMs;
-  p = all<Session::PublishState>(line(rl::format(state(2, 500.008))));
+  p = test::actions_of<Session::PublishState>(line(rl::format(state(2, 500.008))));
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0].sampled_mono_us, kT0 + 10 * kMs + 1);
   EXPECT_EQ(s.counter("states"), 2u);
   EXPECT_EQ(s.counter("state_seq_gaps"), 0u);
 
   // A gap in seq is counted; the state is still published.
-  EXPECT_EQ(all<Session::PublishState>(line(rl::format(state(4, 500.016)))).size(), 1u);
+  EXPECT_EQ(test::actions_of<Session::PublishState>(line(rl::format(state(4, 500.016)))).size(), 1u);
   EXPECT_EQ(s.counter("state_seq_gaps"), 1u);
   // The controller's clock restarts: the estimate starts afresh at the arrival.
   now = kT0 + 30 * kMs;
-  p = all<Session::PublishState>(line(rl::format(state(5, 3.0))));
+  p = test::actions_of<Session::PublishState>(line(rl::format(state(5, 3.0))));
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0].sampled_mono_us, kT0 + 30 * kMs);
   EXPECT_EQ(s.counter("controller_clock_resets"), 1u);
   // A STATE with another joint count than the model's is dropped.
   a = line(rl::format(state(6, 3.008, 0.5, 1.0, rl::Motion::kRunning, 6)));
-  EXPECT_TRUE(all<Session::PublishState>(a).empty());
+  EXPECT_TRUE(test::actions_of<Session::PublishState>(a).empty());
   EXPECT_EQ(logs(a), Lines{"STATE 6 has 6 joints, the model 7: dropped"});
   EXPECT_EQ(s.counter("protocol_errors"), 1u);
   EXPECT_EQ(s.counter("states"), 4u);
@@ -217,20 +211,20 @@ TEST_F(ControllerSessionTest, MalformedLinesAreCountedAndDropped) {
   };
   for (const auto& b : bad) {
     const auto a = s.on_bytes(b, now);
-    EXPECT_TRUE(all<Session::PublishState>(a).empty()) << b;
-    EXPECT_TRUE(all<Session::Disconnect>(a).empty()) << b;
+    EXPECT_TRUE(test::actions_of<Session::PublishState>(a).empty()) << b;
+    EXPECT_TRUE(test::actions_of<Session::Disconnect>(a).empty()) << b;
   }
   EXPECT_EQ(s.counter("parse_errors"), 8u);
   // Over-long: discarded up to its '\n', counted as such.
   auto a = s.on_bytes(std::string(3000, 'A') + "\n", now);
   EXPECT_EQ(logs(a), Lines{"controller line longer than 1024 bytes dropped"});
-  EXPECT_EQ(all<Session::Log>(a)[0].key, "oversize");
+  EXPECT_EQ(test::actions_of<Session::Log>(a)[0].key, "oversize");
   EXPECT_EQ(s.counter("parse_errors"), 9u);
   EXPECT_EQ(s.counter("oversize_lines"), 1u);
   // A line split across two reads is one line.
   const std::string good = rl::format(state(1, 500.0));
   EXPECT_TRUE(s.on_bytes(good.substr(0, 20), now).empty());
-  const auto p = all<Session::PublishState>(s.on_bytes(good.substr(20), now));
+  const auto p = test::actions_of<Session::PublishState>(s.on_bytes(good.substr(20), now));
   ASSERT_EQ(p.size(), 1u);
   EXPECT_EQ(p[0].state, state(1, 500.0));
   EXPECT_EQ(s.link(), Session::Link::kReady);
@@ -244,8 +238,8 @@ TEST_F(ControllerSessionTest, WrongJointCountClosesAndKeepsTheRobotStopped) {
   const std::string why = "controller robot 'other' has 6 joints, the model 'rail7' 7";
   auto a = line("HELLO 1 other 6");
   EXPECT_EQ(logs(a), (Lines{why + ": closing", "controller connection lost: " + why + "; reconnecting in 100 ms"}));
-  ASSERT_EQ(all<Session::Disconnect>(a).size(), 1u);
-  EXPECT_EQ(all<Session::Disconnect>(a)[0].reason, why);
+  ASSERT_EQ(test::actions_of<Session::Disconnect>(a).size(), 1u);
+  EXPECT_EQ(test::actions_of<Session::Disconnect>(a)[0].reason, why);
   EXPECT_TRUE(lines(a).empty());
   EXPECT_EQ(s.link(), Session::Link::kWaiting);
   EXPECT_EQ(s.counter("protocol_errors"), 1u);
@@ -260,8 +254,8 @@ TEST_F(ControllerSessionTest, WrongJointCountClosesAndKeepsTheRobotStopped) {
   now += 100 * kMs;
   connect();
   a = line("HELLO 2 rail7 7");
-  ASSERT_EQ(all<Session::Disconnect>(a).size(), 1u);
-  EXPECT_EQ(all<Session::Disconnect>(a)[0].reason, "unsupported protocol version 2");
+  ASSERT_EQ(test::actions_of<Session::Disconnect>(a).size(), 1u);
+  EXPECT_EQ(test::actions_of<Session::Disconnect>(a)[0].reason, "unsupported protocol version 2");
   EXPECT_EQ(s.counter("protocol_errors"), 2u);
   // The right controller: ready, the fault is forgotten.
   now += 200 * kMs;
@@ -341,7 +335,7 @@ TEST_F(ControllerSessionTest, SlowIsForwardedAsACapAndTheOverrideChecked) {
   EXPECT_EQ(s.counter("override_violations"), 0u);
   // A controller that ignores the cap (or scales some other way) is reported.
   const auto a = line(rl::format(state(5, 500.032, 0.5, 0.8, rl::Motion::kSlow)));
-  EXPECT_EQ(all<Session::PublishState>(a).size(), 1u) << "published all the same";
+  EXPECT_EQ(test::actions_of<Session::PublishState>(a).size(), 1u) << "published all the same";
   EXPECT_EQ(logs(a), Lines{"controller override 0.8 exceeds the cap min(1, 0.25 / 0.5)"});
   EXPECT_EQ(s.counter("override_violations"), 1u);
   // A new limit is sent when it changes.
@@ -365,7 +359,7 @@ TEST_F(ControllerSessionTest, AMissingAckOfTheCommandInForceMakesItBeSentAgain) 
   auto a = tick();
   EXPECT_EQ(lines(a), Lines{"RESUME 5"});
   EXPECT_EQ(logs(a), Lines{"no ACK within 100 ms for RESUME 2"});
-  EXPECT_EQ(all<Session::Log>(a)[0].key, "ack_missing");
+  EXPECT_EQ(test::actions_of<Session::Log>(a)[0].key, "ack_missing");
   EXPECT_EQ(s.counter("acks_missing"), 1u);
   EXPECT_EQ(s.counter("command_resends"), 1u);
   // The late ACK, the re-sent line's, and one for a line acknowledged already.
@@ -396,7 +390,7 @@ TEST_F(ControllerSessionTest, ARefusedStopIsAnErrorUntilAStopIsAcknowledged) {
   EXPECT_EQ(lines(tick()), Lines{"STOP 3"});
   auto a = line("ACK 3 ERR brakes faulty");
   EXPECT_EQ(logs(a), Lines{"controller refused STOP 3: brakes faulty"});
-  EXPECT_EQ(all<Session::Log>(a)[0].level, Session::LogLevel::kError);
+  EXPECT_EQ(test::actions_of<Session::Log>(a)[0].level, Session::LogLevel::kError);
   EXPECT_EQ(s.counter("acks_err"), 1u);
   EXPECT_EQ(s.controller_error(), "controller refused STOP 3: brakes faulty");
   EXPECT_EQ(health().level, HealthLevel::kError);
@@ -424,12 +418,12 @@ TEST_F(ControllerSessionTest, ASilentControllerIsDisconnected) {
   now = kT0 + 400 * kMs;
   line("GARBAGE");  // not a valid line: proves nothing
   now = kT0 + 600 * kMs;
-  EXPECT_TRUE(all<Session::Disconnect>(tick()).empty());  // exactly 500 ms
+  EXPECT_TRUE(test::actions_of<Session::Disconnect>(tick()).empty());  // exactly 500 ms
   ack(1);  // (stale, unknown) keeps it alive again
   now = kT0 + 1100 * kMs + 1;
   const auto a = tick();
-  ASSERT_EQ(all<Session::Disconnect>(a).size(), 1u);
-  EXPECT_EQ(all<Session::Disconnect>(a)[0].reason, "controller silent for 500 ms");
+  ASSERT_EQ(test::actions_of<Session::Disconnect>(a).size(), 1u);
+  EXPECT_EQ(test::actions_of<Session::Disconnect>(a)[0].reason, "controller silent for 500 ms");
   EXPECT_TRUE(lines(a).empty());
   EXPECT_EQ(s.link(), Session::Link::kWaiting);
   EXPECT_EQ(s.counter("disconnects"), 1u);
@@ -447,14 +441,14 @@ TEST_F(ControllerSessionTest, ReconnectBackoffDoublesUpToTheMaximumAndRestartsAf
       EXPECT_TRUE(tick().empty());
     }
     now = attempt;
-    ASSERT_EQ(all<Session::Connect>(tick()).size(), 1u);
+    ASSERT_EQ(test::actions_of<Session::Connect>(tick()).size(), 1u);
     if (i == 7) break;
     EXPECT_EQ(s.reconnect_delay_us(), delays_ms[i] * kMs);
     const auto a = s.on_disconnected("10.0.0.2:30002: connect: Connection refused", now);
-    EXPECT_EQ(all<Session::Disconnect>(a).size(), 1u);
-    ASSERT_EQ(all<Session::Log>(a).size(), 1u);
-    EXPECT_EQ(all<Session::Log>(a)[0].key, "connect");
-    EXPECT_EQ(all<Session::Log>(a)[0].text, "cannot connect to the controller: 10.0.0.2:30002: connect: Connection "
+    EXPECT_EQ(test::actions_of<Session::Disconnect>(a).size(), 1u);
+    ASSERT_EQ(test::actions_of<Session::Log>(a).size(), 1u);
+    EXPECT_EQ(test::actions_of<Session::Log>(a)[0].key, "connect");
+    EXPECT_EQ(test::actions_of<Session::Log>(a)[0].text, "cannot connect to the controller: 10.0.0.2:30002: connect: Connection "
                                             "refused; retrying in " + std::to_string(delays_ms[i]) + " ms");
     EXPECT_EQ(s.next_deadline_us(), attempt + delays_ms[i] * kMs);
     attempt += delays_ms[i] * kMs;
@@ -466,8 +460,8 @@ TEST_F(ControllerSessionTest, ReconnectBackoffDoublesUpToTheMaximumAndRestartsAf
   EXPECT_TRUE(tick().empty());
   now += 1;
   auto a = tick();
-  ASSERT_EQ(all<Session::Disconnect>(a).size(), 1u);
-  EXPECT_EQ(all<Session::Disconnect>(a)[0].reason, "10.0.0.2:30002: connect timed out after 500 ms");
+  ASSERT_EQ(test::actions_of<Session::Disconnect>(a).size(), 1u);
+  EXPECT_EQ(test::actions_of<Session::Disconnect>(a)[0].reason, "10.0.0.2:30002: connect timed out after 500 ms");
   EXPECT_EQ(s.counter("connect_failures"), 8u);
   // Connected and HELLO: the backoff starts again at 100 ms.
   now += 2000 * kMs;
@@ -484,7 +478,7 @@ TEST_F(ControllerSessionTest, NothingButHelloIsAcceptedBeforeItAndNoMotionSent) 
   connect();  // STOP 1, acknowledged: answers to its own lines are taken
   EXPECT_EQ(s.counter("acks_ok"), 1u);
   auto a = line(rl::format(state(1, 500.0)));
-  EXPECT_TRUE(all<Session::PublishState>(a).empty());
+  EXPECT_TRUE(test::actions_of<Session::PublishState>(a).empty());
   EXPECT_EQ(logs(a), Lines{"STATE before HELLO dropped"});
   EXPECT_EQ(s.counter("protocol_errors"), 1u);
   // Heartbeats go out meanwhile; the RESUME in force does not.

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "devices/session_test_util.hpp"
 #include "devices/cola_test_util.hpp"
 #include "ssm/core/devices/cola_a.hpp"
 
@@ -28,16 +29,9 @@ std::string telegram(std::uint32_t k, std::uint32_t scan_us, std::uint32_t tx_us
   return test::scan_telegram(k, scan_us, tx_us, 3);
 }
 
-template <typename T>
-std::vector<T> all_of(const Session::Actions& actions) {
-  std::vector<T> out;
-  for (const auto& a : actions)
-    if (const auto* x = std::get_if<T>(&a)) out.push_back(*x);
-  return out;
-}
 std::vector<StampedScan> scans_of(const Session::Actions& actions) {
   std::vector<StampedScan> out;
-  for (const auto& p : all_of<Session::PublishScan>(actions)) out.push_back(p.scan);
+  for (const auto& p : test::actions_of<Session::PublishScan>(actions)) out.push_back(p.scan);
   return out;
 }
 bool connects(const Session::Actions& a) { return a.size() == 1 && std::holds_alternative<Session::Connect>(a[0]); }
@@ -81,7 +75,7 @@ TEST(ScannerSession, FailedAttemptsBackOffExponentiallyUpToTheCeilingAndLogOnce)
     const auto a = s.on_disconnected(i == 4 ? "127.0.0.1:2111: connect timed out after 500 ms" : refused, t);
     EXPECT_EQ(s.next_attempt_mono_us(), t + delays[i]);
     EXPECT_EQ(s.state(), State::kWaiting);
-    EXPECT_TRUE(all_of<Session::Disconnect>(a).empty()) << "nothing to close: it never opened";
+    EXPECT_TRUE(test::actions_of<Session::Disconnect>(a).empty()) << "nothing to close: it never opened";
     logs += a.size();
     if (i == 0) {
       EXPECT_EQ(std::get<Session::Log>(a.at(0)).text, refused + " (retry in 0.1 s)");
@@ -132,8 +126,8 @@ TEST(ScannerSession, ASilentStreamIsLostAfterTheTimeout) {
   bytes(s, "\x02sEA LMDscandata 1\x03", kT0 + 500'000);
   EXPECT_TRUE(s.tick(kT0 + 1'500'000).empty());  // exactly the timeout: not yet
   const auto a = s.tick(kT0 + 1'500'001);
-  ASSERT_EQ(all_of<Session::Disconnect>(a).size(), 1u);
-  EXPECT_EQ(all_of<Session::Disconnect>(a)[0].reason, "127.0.0.1:2111: no data for 1.0 s");
+  ASSERT_EQ(test::actions_of<Session::Disconnect>(a).size(), 1u);
+  EXPECT_EQ(test::actions_of<Session::Disconnect>(a)[0].reason, "127.0.0.1:2111: no data for 1.0 s");
   EXPECT_EQ(s.state(), State::kWaiting);
   EXPECT_EQ(s.counters().disconnects, 1u);
   EXPECT_EQ(s.next_attempt_mono_us(), kT0 + 1'600'001);
@@ -182,7 +176,7 @@ TEST(ScannerSession, CountsSkippedScanCountersAndArrivalGaps) {
   ASSERT_EQ(scans.size(), 3u);
   EXPECT_EQ(scans[1].gap_s, 0.0);
   EXPECT_DOUBLE_EQ(scans[2].gap_s, 0.15);
-  const auto logs = all_of<Session::Log>(a);
+  const auto logs = test::actions_of<Session::Log>(a);
   ASSERT_EQ(logs.size(), 1u);
   EXPECT_EQ(logs[0].text, "127.0.0.1:2111: scans resumed after a 0.150 s gap");
   EXPECT_EQ(s.counters().seq_gaps, 1u);
