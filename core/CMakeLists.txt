@@ -13,8 +13,9 @@ ssm_core_domain(cell DEPENDS base)
 # The safety logic depends on base and nothing else (no tracking, no cell,
 # no devices): what decides STOP stays small enough to review as a whole.
 ssm_core_domain(safety DEPENDS base)
-# A device session executes the command the safety logic decided.
-ssm_core_domain(devices DEPENDS base safety)
+# A device session executes the command the safety logic decided; a scanner
+# link speaks the protocol the cell names for that scanner.
+ssm_core_domain(devices DEPENDS base safety cell)
 ssm_core_domain(tracking DEPENDS base cell)
 ssm_core_domain(sim DEPENDS base cell)
 ssm_core_domain(evaluation DEPENDS base)

@@ -191,7 +191,7 @@ void DriverApp::update_health(core::TimeUs now_mono) {
 }
 
 void DriverApp::stop() {
-  if (session_.streaming() && conn_.send(Session::stop_request()).ok()) conn_.drain(100);
+  if (session_.streaming() && conn_.send(session_.stop_request()).ok()) conn_.drain(100);
   conn_.close();
 }
 

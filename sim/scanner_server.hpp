@@ -1,24 +1,27 @@
 #pragma once
-// One simulated SICK scanner: measures scans on its schedule (ray-cast through
-// core::raycast, with noise and dropouts), holds each telegram back latency_s,
-// then streams it in CoLa-A to every client that sent `sEN LMDscandata 1`.
+// One simulated scanner: measures scans on its schedule (ray-cast through
+// core::raycast, with noise and dropouts), holds each scan back latency_s,
+// then sends it to every client that asked for scans, in the protocol the
+// cell gives the scanner (CoLa-A, CoLa-B or SCIP 2.0: a core::ScannerEmulator
+// per client answers its requests and encodes its scans).
 //
-// A telegram is computed up to kMeasureAheadS before its scan instant (the
+// A scan is measured up to kMeasureAheadS before its scan instant (the
 // world at that instant is known: the scenario's people follow fixed
-// trajectories), so the ~0.2 ms of ray casting and formatting does not delay
-// it: it leaves at scan instant + latency_s, a device's fixed latency, and the
+// trajectories), so the ~0.2 ms of ray casting does not delay it: it leaves
+// at scan instant + latency_s, a device's fixed latency, and the
 // simulator's own cost does not show as scanner (or driver) latency.
 #include <poll.h>
 
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "ssm/core/cell/cell_config.hpp"
-#include "ssm/core/devices/cola_a.hpp"
+#include "ssm/core/devices/scanner_emulator.hpp"
 #include "ssm/common/tcp.hpp"
 #include "ssm/core/sim/scan_raycast.hpp"
 
@@ -68,24 +71,25 @@ class ScannerServer {
   const core::ScannerConfig& config() const { return cfg_; }
   const ScannerStats& stats() const { return stats_; }
   std::size_t client_count() const { return clients_.size(); }
-  // The telegram for the scan measured at t_s (exposed for benchmarks and tests).
-  std::string make_telegram(double t_s, const core::Scene& scene);
+  // The scan measured at t_s (exposed for benchmarks and tests).
+  core::EmulatedScan measure(double t_s, const core::Scene& scene);
+  const core::EmulatedGeometry& geometry() const { return geometry_; }
 
  private:
   struct Client {
     common::TcpConnection conn;
-    core::cola::Framer framer;
-    bool streaming = false;
+    std::unique_ptr<core::ScannerEmulator> emulator;
   };
   struct Pending {
     double send_s;
-    std::string bytes;
+    core::EmulatedScan scan;
   };
 
-  std::uint32_t device_us(double t_s) const;
+  std::uint64_t device_us(double t_s) const;
   void send_to(Client& c, std::string_view bytes);
 
   core::ScannerConfig cfg_;
+  core::EmulatedGeometry geometry_;
   std::string bind_address_;
   common::TcpListener listener_;
   std::mt19937_64 rng_;

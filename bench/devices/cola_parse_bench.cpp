@@ -9,6 +9,7 @@
 
 #include "scanner_server.hpp"
 #include "ssm/core/devices/cola_a.hpp"
+#include "ssm/core/devices/cola_a_link.hpp"
 #include "ssm/core/devices/cola_stream.hpp"
 #include "ssm/core/sim/human_motion.hpp"
 #include "ssm/core/sim/scenario.hpp"
@@ -37,7 +38,9 @@ std::string sim_telegram() {
   auto cfg = s.cell.scanners.at(0);
   cfg.port = 0;  // any free port: the server is only used to make telegrams
   ssm::sim::ScannerServer server(cfg, "127.0.0.1", 1, 0.0, 0.0);
-  return server.make_telegram(1.0, scene_of(s, 1.0));
+  auto emulator = ssm::core::make_cola_a_emulator(server.geometry());
+  emulator->on_bytes(cola::frame("sEN LMDscandata 1"));
+  return emulator->scan_bytes(server.measure(1.0, scene_of(s, 1.0)));
 }
 
 void BM_ParseDecode1081(benchmark::State& state) {
@@ -70,7 +73,9 @@ void BM_SimMakeTelegram1081(benchmark::State& state) {
   cfg.port = 0;
   ssm::sim::ScannerServer server(cfg, "127.0.0.1", 1, 0.0, 0.0);
   const auto scene = scene_of(s, 1.0);
-  for (auto _ : state) benchmark::DoNotOptimize(server.make_telegram(1.0, scene));
+  auto emulator = ssm::core::make_cola_a_emulator(server.geometry());
+  emulator->on_bytes(cola::frame("sEN LMDscandata 1"));
+  for (auto _ : state) benchmark::DoNotOptimize(emulator->scan_bytes(server.measure(1.0, scene)));
 }
 BENCHMARK(BM_SimMakeTelegram1081)->Unit(benchmark::kMicrosecond);
 

@@ -23,7 +23,7 @@ sed 's/^duration_s: .*/duration_s: 600/' config/scenarios/test_standing.yaml >"$
 sed -i "s#model: ../robots/rail7.yaml#model: $SRC/config/robots/rail7.yaml#" "$log/scenario.yaml"
 "$BIN/ssm_sim" --scenario "$log/scenario.yaml" 2>"$log/sim.err" &
 sim=$!; pids+=("$sim")
-for _ in $(seq 100); do grep -q "serving CoLa-A on .*:2112" "$log/sim.err" && break; sleep 0.05; done
+for _ in $(seq 100); do grep -q "serving cola-a on .*:2112" "$log/sim.err" && break; sleep 0.05; done
 "$BIN/scanner_driver" --id left --host 127.0.0.1 --port 2111 2>"$log/left.err" &
 left=$!; pids+=("$left")
 "$BIN/scanner_driver" --id right --host 127.0.0.1 --port 2112 2>"$log/right.err" &

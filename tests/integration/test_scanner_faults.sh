@@ -59,7 +59,7 @@ echo "== 2. scanner server killed mid-stream, back 2 s later"
 start_bg logger2 "$BIN/ssm_logger" -o "$work/kill.lcm" --channels 'SCAN_left|HEALTH'
 wait_for "$work/logger2.err" "recording to"
 start_bg sim1 "$BIN/ssm_sim" --scenario config/scenarios/test_standing.yaml
-wait_for "$work/sim1.err" "serving CoLa-A on .*:2111"
+wait_for "$work/sim1.err" "serving cola-a on .*:2111"
 start_bg driver2 "$BIN/scanner_driver" --id left --host 127.0.0.1 --port 2111 --key-file "$SRC/config/keys/demo_cell.key"
 sleep 3
 kill -KILL "$sim1_pid"; wait "$sim1_pid" 2>/dev/null || true

@@ -17,7 +17,7 @@ cd "$SRC"
 start_bg logger "$BIN/ssm_logger" -o "$work/run.lcm" --channels 'SCAN_.*|HEALTH'
 wait_for "$work/logger.err" "recording to"
 start_bg sim "$BIN/ssm_sim" --scenario config/scenarios/test_standing.yaml
-wait_for "$work/sim.err" "serving CoLa-A on .*:2112"
+wait_for "$work/sim.err" "serving cola-a on .*:2112"
 start_bg left "$BIN/scanner_driver" --id left --host 127.0.0.1 --port 2111 --key-file "$SRC/config/keys/demo_cell.key"
 start_bg right "$BIN/scanner_driver" --id right --host 127.0.0.1 --port 2112 --key-file "$SRC/config/keys/demo_cell.key"
 sleep 8

@@ -11,6 +11,8 @@
 
 #include "ssm/common/clock.hpp"
 #include "ssm/common/tcp.hpp"
+#include "ssm/core/devices/cola_a.hpp"
+#include "ssm/core/devices/cola_a_link.hpp"
 
 namespace ssm::sim {
 namespace {
@@ -141,7 +143,9 @@ TEST(ScannerServer, AClientThatStopsReadingIsDroppedNotWaitedFor) {
   const auto empty_scene = [](double) { return core::Scene{}; };
   common::TcpConnection c = streaming_client(server, port);
   ASSERT_EQ(server.client_count(), 1u);
-  const std::size_t telegram_bytes = server.make_telegram(0.0, core::Scene{}).size();
+  auto emulator = core::make_cola_a_emulator(server.geometry());
+  emulator->on_bytes(core::cola::frame("sEN LMDscandata 1"));
+  const std::size_t telegram_bytes = emulator->scan_bytes(server.measure(0.0, core::Scene{})).size();
   // Never more than queue + kernel buffers (a few MiB on loopback) of telegrams.
   const auto most = static_cast<int>((ScannerServer::kMaxQueuedBytes + (64u << 20)) / telegram_bytes);
   double t = 0.0;

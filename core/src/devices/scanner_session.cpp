@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <utility>
 
-#include "ssm/core/devices/cola_a.hpp"
 
 namespace ssm::core::inline devices {
 
@@ -24,7 +23,9 @@ std::string fixed(double v, int digits) {
 ScannerSession::ScannerSession(ScannerSessionConfig config, TimeUs now_mono_us)
     : cfg_(std::move(config)),
       backoff_(cfg_.backoff_initial_us, cfg_.backoff_max_us),
+      link_(make_scanner_link(cfg_.protocol)),
       offset_(cfg_.max_drift_ppm),
+      unwrap_(link_->device_clock_range_us()),
       next_attempt_mono_us_(now_mono_us),
       disconnected_since_mono_us_(now_mono_us) {}
 
@@ -49,13 +50,12 @@ ScannerSession::Actions ScannerSession::on_connected(TimeUs now_mono_us) {
   last_error_.clear();
   last_bytes_mono_us_ = now_mono_us;
   // Possibly a restarted device: its byte stream and clock start over.
-  stream_.reset();
   unwrap_.reset();
   offset_ = ClockOffsetEstimator(cfg_.max_drift_ppm);
   have_seq_ = false;
-  out.emplace_back(Send{cola::frame("sEN LMDscandata 1")});
+  for (std::string& request : link_->start()) out.emplace_back(Send{std::move(request)});
   out.emplace_back(Log{LogLevel::kInfo, {},
-                       cfg_.endpoint + ": connected, streaming LMDscandata" +
+                       cfg_.endpoint + ": connected, speaking " + std::string(to_string(link_->protocol())) +
                            (again ? " (after " + fixed(us_to_s(now_mono_us - disconnected_since_mono_us_), 2) +
                                         " s down)"
                                   : "")});
@@ -91,26 +91,28 @@ void ScannerSession::lost(const std::string& reason, TimeUs now_mono_us, Actions
   out.emplace_back(Disconnect{reason});
 }
 
-std::string ScannerSession::stop_request() { return cola::frame("sEN LMDscandata 0"); }
+std::string ScannerSession::stop_request() const { return link_->stop_request(); }
 
 ScannerSession::Actions ScannerSession::on_bytes(std::string_view bytes, TimeUs arrival_mono_us,
                                                  TimeUs arrival_utime) {
   Actions out;
   if (state_ != State::kStreaming) return out;
   last_bytes_mono_us_ = arrival_mono_us;
-  stream_.feed(bytes);
-  while (auto ev = stream_.next()) {
-    if (auto* scan = std::get_if<cola::DecodedScan>(&*ev)) {
+  link_->feed(bytes);
+  while (auto ev = link_->next()) {
+    if (auto* scan = std::get_if<DeviceScan>(&*ev)) {
       StampedScan s = stamp(std::move(*scan), arrival_mono_us, arrival_utime);
       if (s.gap_s > 0.0)
         out.emplace_back(Log{LogLevel::kInfo, {}, cfg_.endpoint + ": scans resumed after a " + fixed(s.gap_s, 3) + " s gap"});
       out.emplace_back(PublishScan{std::move(s)});
-    } else if (const auto* err = std::get_if<cola::ParseError>(&*ev)) {
+    } else if (const auto* err = std::get_if<LinkError>(&*ev)) {
       out.emplace_back(Log{LogLevel::kWarn, "malformed",
                            cfg_.endpoint + ": malformed telegram skipped (" +
-                               std::to_string(stream_.counters().malformed) + " so far): " + err->what});
-    } else if (const auto* other = std::get_if<cola::OtherTelegram>(&*ev)) {
-      const bool device_error = other->text.rfind("sFA", 0) == 0;
+                               std::to_string(link_->counters().malformed) + " so far): " + err->what});
+    } else if (auto* send = std::get_if<LinkSend>(&*ev)) {
+      out.emplace_back(Send{std::move(send->bytes)});
+    } else if (const auto* other = std::get_if<LinkAnswer>(&*ev)) {
+      const bool device_error = other->device_error;
       out.emplace_back(Log{device_error ? LogLevel::kWarn : LogLevel::kDebug, device_error ? "device_error" : "answer",
                            cfg_.endpoint + (device_error ? ": device error answer '" : ": answer '") +
                                other->text.substr(0, 60) + "'"});
@@ -119,12 +121,10 @@ ScannerSession::Actions ScannerSession::on_bytes(std::string_view bytes, TimeUs 
   return out;
 }
 
-StampedScan ScannerSession::stamp(cola::DecodedScan scan, TimeUs arrival_mono_us, TimeUs arrival_utime) {
-  // The scan time is unwrapped, the transmission time follows it modulo 2^32.
-  const auto raw_scan = static_cast<std::uint32_t>(scan.device_scan_us);
-  const TimeUs device_scan_us = unwrap_.unwrap(raw_scan);
-  const TimeUs device_tx_us = DeviceClockUnwrapper::later(device_scan_us, raw_scan,
-                                                          static_cast<std::uint32_t>(scan.device_transmission_us));
+StampedScan ScannerSession::stamp(DeviceScan scan, TimeUs arrival_mono_us, TimeUs arrival_utime) {
+  // The scan time is unwrapped, the transmission time follows it modulo the device clock's range.
+  const TimeUs device_scan_us = unwrap_.unwrap(scan.device_scan_us);
+  const TimeUs device_tx_us = unwrap_.later(device_scan_us, scan.device_scan_us, scan.device_transmission_us);
   offset_.update(device_tx_us, arrival_mono_us);
   epoch_minus_mono_us_ = arrival_utime - arrival_mono_us;
 

@@ -57,10 +57,10 @@ TEST(ScannerSession, TheFirstAttemptIsDueAtOnceAndAConnectionAsksForScans) {
   const auto a = s.on_connected(kT0 + 1000);
   ASSERT_EQ(a.size(), 2u);
   EXPECT_EQ(std::get<Session::Send>(a[0]).bytes, "\x02sEN LMDscandata 1\x03");
-  EXPECT_EQ(std::get<Session::Log>(a[1]).text, "127.0.0.1:2111: connected, streaming LMDscandata");
+  EXPECT_EQ(std::get<Session::Log>(a[1]).text, "127.0.0.1:2111: connected, speaking cola-a");
   EXPECT_TRUE(s.streaming());
   EXPECT_EQ(s.counters().reconnects, 0u);
-  EXPECT_EQ(Session::stop_request(), "\x02sEN LMDscandata 0\x03");
+  EXPECT_EQ(s.stop_request(), "\x02sEN LMDscandata 0\x03");
 }
 
 TEST(ScannerSession, FailedAttemptsBackOffExponentiallyUpToTheCeilingAndLogOnce) {
@@ -117,7 +117,7 @@ TEST(ScannerSession, ALostConnectionIsRetriedAfterTheInitialDelay) {
   ASSERT_TRUE(connects(s.tick(lost + 300'000)));
   const auto up = s.on_connected(lost + 300'000);
   EXPECT_EQ(std::get<Session::Log>(up.at(1)).text,
-            "127.0.0.1:2111: connected, streaming LMDscandata (after 0.30 s down)");
+            "127.0.0.1:2111: connected, speaking cola-a (after 0.30 s down)");
   EXPECT_EQ(s.counters().reconnects, 1u);
 }
 

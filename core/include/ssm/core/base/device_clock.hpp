@@ -1,8 +1,11 @@
 #pragma once
-// Extends a device's 32-bit microsecond counter (CoLa-A "time since start-up",
-// which wraps after 2^32 us = 71.6 min) to 64 bits. A backward step of more
-// than half the range is a wrap; a smaller one is a device restart, which
-// starts over from the new value (and ClockOffsetEstimator resets on it).
+// Extends a device's wrapping clock to 64 bits. The range is the device's:
+// CoLa-A/B "time since start-up" is a 32-bit microsecond counter (wraps after
+// 2^32 us = 71.6 min); a Hokuyo SCIP timestamp is 24-bit milliseconds (wraps
+// after 2^24 ms = 4.66 h). Raw values are given in microseconds in [0, range).
+// A backward step of more than half the range is a wrap; a smaller one is a
+// device restart, which starts over from the new value (and
+// ClockOffsetEstimator resets on it).
 #include <cstdint>
 
 #include "ssm/core/base/time.hpp"
@@ -11,12 +14,15 @@ namespace ssm::core::inline base {
 
 class DeviceClockUnwrapper {
  public:
-  static constexpr std::int64_t kRange = std::int64_t{1} << 32;
+  static constexpr std::int64_t kRange32Us = std::int64_t{1} << 32;
+  static constexpr std::int64_t kRange24MsUs = (std::int64_t{1} << 24) * 1000;
 
-  TimeUs unwrap(std::uint32_t raw_us) {
+  explicit DeviceClockUnwrapper(std::int64_t range_us = kRange32Us) : range_(range_us) {}
+
+  TimeUs unwrap(std::int64_t raw_us) {
     if (initialized_) {
-      if (raw_us < last_raw_ && last_raw_ - raw_us > kRange / 2) {
-        epoch_ += kRange;  // wrapped
+      if (raw_us < last_raw_ && last_raw_ - raw_us > range_ / 2) {
+        epoch_ += range_;  // wrapped
       } else if (raw_us < last_raw_) {
         epoch_ = 0;  // restarted
         ++restarts_;
@@ -27,15 +33,20 @@ class DeviceClockUnwrapper {
     return epoch_ + raw_us;
   }
   // A later time of the same scan (e.g. time of transmission), modulo the wrap.
-  static TimeUs later(TimeUs unwrapped_us, std::uint32_t raw_us, std::uint32_t raw_later_us) {
-    return unwrapped_us + static_cast<std::int64_t>(static_cast<std::uint32_t>(raw_later_us - raw_us));
+  TimeUs later(TimeUs unwrapped_us, std::int64_t raw_us, std::int64_t raw_later_us) const {
+    std::int64_t d = (raw_later_us - raw_us) % range_;
+    if (d < 0) d += range_;
+    return unwrapped_us + d;
   }
-  void reset() { *this = DeviceClockUnwrapper{}; }
+  // Starts over (a new connection); the range stays.
+  void reset() { *this = DeviceClockUnwrapper{range_}; }
+  std::int64_t range_us() const { return range_; }
   int restarts() const { return restarts_; }
 
  private:
+  std::int64_t range_;
   bool initialized_ = false;
-  std::uint32_t last_raw_ = 0;
+  std::int64_t last_raw_ = 0;
   std::int64_t epoch_ = 0;
   int restarts_ = 0;
 };

@@ -23,6 +23,7 @@
 
 #include "ssm/core/base/config.hpp"
 #include "ssm/core/base/geometry.hpp"
+#include "ssm/core/cell/scan_protocol.hpp"
 
 namespace ssm::core::inline cell {
 
@@ -38,6 +39,7 @@ struct ScannerConfig {
   int port = 0;
   double latency_s = 0.0;
   double dropout_prob = 0.0;
+  ScanProtocol protocol = ScanProtocol::kColaA;  // what the device speaks (the simulator emulates it)
 
   // Beams are centred on the scanner's x axis: beam 0 at -fov/2.
   int beam_count() const;

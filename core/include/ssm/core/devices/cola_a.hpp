@@ -19,6 +19,8 @@
 #include <variant>
 #include <vector>
 
+#include "ssm/core/devices/device_scan.hpp"
+
 namespace ssm::core::inline devices::cola {
 
 inline constexpr char kStx = '\x02';
@@ -124,19 +126,9 @@ class Framer {
   std::uint64_t garbage_bytes_ = 0, truncated_ = 0, oversized_ = 0;
 };
 
-// A decoded scan in the scanner's own counter-clockwise frame.
-struct DecodedScan {
-  std::uint32_t scan_counter = 0;
-  std::uint32_t telegram_counter = 0;
-  std::int64_t device_scan_us = 0;          // time since start-up of the scan
-  std::int64_t device_transmission_us = 0;
-  double angle_min_rad = 0.0;               // frame angle of beam 0
-  double angle_increment_rad = 0.0;
-  double scan_time_s = 0.0;                 // 1 / scan frequency (0 when the device sends 0)
-  double range_max_m = 0.0;                 // largest encodable range: (65535 x scale + offset) mm
-  std::vector<float> ranges_m;              // 0 = no echo
-  std::vector<float> intensities;           // from RSSI1, empty when absent
-};
+// A decoded scan in the scanner's own counter-clockwise frame (range_max_m:
+// the largest encodable range, (65535 x scale + offset) mm; intensities from RSSI1).
+using DecodedScan = DeviceScan;
 
 // DIST1 -> ranges (value x scale + offset, mm -> m; raw 0 stays 0), RSSI1 ->
 // intensities (same beam count required). Errors name the problem.

@@ -1,5 +1,6 @@
 #pragma once
-// The scanner driver's side of one CoLa-A scanner link, without I/O. The
+// The scanner driver's side of one scanner link, without I/O, for any
+// protocol (core::ScannerLink: CoLa-A, CoLa-B, SCIP 2.0). The
 // process tells it what happened - a connection opened or broke, bytes
 // arrived, time passed - and carries out what it answers: connect, send,
 // close, publish a scan, log. Everything the link decides is here: when to
@@ -22,6 +23,7 @@
 // the arrival is added, so a wall-clock step moves the stamps at once while
 // the drift-tracking estimate is never disturbed by it (docs/time.md).
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -31,12 +33,13 @@
 #include "ssm/core/base/clock_offset.hpp"
 #include "ssm/core/base/device_clock.hpp"
 #include "ssm/core/base/time.hpp"
-#include "ssm/core/devices/cola_stream.hpp"
+#include "ssm/core/devices/scanner_link.hpp"
 
 namespace ssm::core::inline devices {
 
 struct ScannerSessionConfig {
   std::string endpoint;                      // "host:port", named in the reasons the session gives
+  ScanProtocol protocol = ScanProtocol::kColaA;
   DurationUs backoff_initial_us = 100'000;
   DurationUs backoff_max_us = 2'000'000;
   DurationUs stream_timeout_us = 1'000'000;  // connected and no bytes this long: lost
@@ -45,7 +48,7 @@ struct ScannerSessionConfig {
 
 // A whole, decoded scan with its stamps.
 struct StampedScan {
-  cola::DecodedScan scan;
+  DeviceScan scan;
   TimeUs host_utime = 0;  // measurement time on the host's epoch clock
   TimeUs device_us = 0;   // the same instant on the device clock, unwrapped
   double gap_s = 0.0;     // > 0: it ended a gap (arrived more than 2.5 periods after the previous scan)
@@ -101,7 +104,7 @@ class ScannerSession {
   // Bytes read from the connection, arrived at now on both clocks.
   Actions on_bytes(std::string_view bytes, TimeUs arrival_mono_us, TimeUs arrival_utime);
   // Sent before closing at shutdown: stop the stream.
-  static std::string stop_request();
+  std::string stop_request() const;
 
   // ---- state (HEALTH, tests)
   State state() const { return state_; }
@@ -115,7 +118,7 @@ class ScannerSession {
   // From the telegrams' scan frequency (0.04 s until one says).
   double period_s() const { return period_s_; }
   const ScannerSessionCounters& counters() const { return c_; }
-  cola::StreamCounters stream_counters() const { return stream_.counters(); }
+  LinkCounters stream_counters() const { return link_->counters(); }
   // Host epoch minus device clock, as of the last scan.
   DurationUs clock_offset_us() const { return offset_.offset_us() + epoch_minus_mono_us_; }
   // The device clock onto the monotonic clock.
@@ -125,13 +128,13 @@ class ScannerSession {
   const ScannerSessionConfig& config() const { return cfg_; }
 
  private:
-  StampedScan stamp(cola::DecodedScan scan, TimeUs arrival_mono_us, TimeUs arrival_utime);
+  StampedScan stamp(DeviceScan scan, TimeUs arrival_mono_us, TimeUs arrival_utime);
   void lost(const std::string& reason, TimeUs now_mono_us, Actions& out);
 
   ScannerSessionConfig cfg_;
   State state_ = State::kWaiting;
   Backoff backoff_;
-  cola::ScanStream stream_;
+  std::unique_ptr<ScannerLink> link_;
   ClockOffsetEstimator offset_;
   DeviceClockUnwrapper unwrap_;
   DurationUs epoch_minus_mono_us_ = 0;  // wall minus monotonic clock at the last scan
