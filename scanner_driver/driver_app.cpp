@@ -20,6 +20,7 @@ constexpr std::size_t kMaxReadBytes = 1u << 20;
 core::ScannerSessionConfig session_config(const DriverOptions& o) {
   core::ScannerSessionConfig c;
   c.endpoint = o.host + ":" + std::to_string(o.port);
+  c.protocol = o.protocol;
   c.backoff_initial_us = core::s_to_us(o.backoff_initial_s);
   c.backoff_max_us = core::s_to_us(o.backoff_max_s);
   c.stream_timeout_us = core::s_to_us(o.stream_timeout_s);

@@ -30,6 +30,7 @@ struct DriverOptions {
   std::string id;           // scanner id as in the cell config
   std::string host;
   int port = 0;
+  core::ScanProtocol protocol = core::ScanProtocol::kColaA;
   std::string channel;      // empty: SCAN_<id>
   std::string sender;       // empty: scanner_<id> (the name consumers accept on the channel)
   core::AuthKey key{};      // signs every scan (loaded from --key-file by main)

@@ -1,4 +1,4 @@
-// scanner_driver: one SICK CoLa-A scanner -> laser_scan_t on SCAN_<id>
+// scanner_driver: one laser scanner (CoLa-A, CoLa-B or SCIP 2.0) -> laser_scan_t on SCAN_<id>
 // (see scanner_driver/README.md).
 #include <lcm/lcm-cpp.hpp>
 #include <spdlog/spdlog.h>
@@ -11,15 +11,19 @@
 #include "ssm/common/process_memory.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"scanner_driver: streams scans from a SICK CoLa-A (ASCII) scanner over TCP and publishes them as "
+  CLI::App app{"scanner_driver: streams scans from one laser scanner (SICK CoLa-A or CoLa-B, Hokuyo SCIP 2.0) over TCP and publishes them as "
                "laser_scan_t on LCM"};
   ssm::common::CommonOptions common;
   ssm::scanner_driver::DriverOptions opts;
   app.add_option("--id", opts.id, "scanner id, exactly as in the cell config (e.g. left)")->required();
   app.add_option("--host", opts.host, "scanner host name or address")->required();
-  app.add_option("--port", opts.port, "scanner CoLa-A TCP port (SICK default 2111)")
+  app.add_option("--port", opts.port, "scanner TCP port (SICK CoLa-A 2111, CoLa-B 2112, Hokuyo UST 10940)")
       ->required()
       ->check(CLI::Range(1, 65535));
+  std::string protocol = "cola-a";
+  app.add_option("--protocol", protocol, "scanner protocol: " + std::string(ssm::core::kScanProtocolNames.joined("|")))
+      ->check(CLI::IsMember(ssm::core::kScanProtocolNames.names()))
+      ->capture_default_str();
   app.add_option("--channel", opts.channel, "LCM channel for the scans (default SCAN_<ID>)");
   std::string key_file;
   app.add_option("--key-file", key_file,
@@ -33,6 +37,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "--id: must not be empty\n");
     return 2;
   }
+  opts.protocol = *ssm::core::kScanProtocolNames.parse(protocol);
   ssm::common::setup_logging("scanner_driver", common.log_level);
   // Unsigned scans would be rejected by every tracker: refuse to start without a usable key.
   try {
@@ -52,8 +57,8 @@ int main(int argc, char** argv) {
   }
   ssm::common::SystemClock clock;
   ssm::scanner_driver::DriverApp driver(lcm, clock, opts);
-  spdlog::info("scanner '{}': {}:{} -> {} (signed as '{}')", opts.id, opts.host, opts.port, opts.scan_channel(),
-               opts.sender_name());
+  spdlog::info("scanner '{}': {} on {}:{} -> {} (signed as '{}')", opts.id, protocol, opts.host, opts.port,
+               opts.scan_channel(), opts.sender_name());
   while (!ssm::common::shutdown_requested()) driver.run_once();
   driver.stop();
   spdlog::info("scanner '{}': stopped after {} scans, {} malformed telegrams, {} reconnects", opts.id,

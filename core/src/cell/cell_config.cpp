@@ -21,7 +21,7 @@ namespace {
 
 ScannerConfig read_scanner(const config::Reader& r) {
   r.reject_unknown({"id", "x", "y", "yaw_deg", "fov_deg", "resolution_deg", "rate_hz",
-                    "range_max_m", "range_min_m", "noise_m", "port", "latency_s", "dropout_prob"});
+                    "range_max_m", "range_min_m", "noise_m", "port", "latency_s", "dropout_prob", "protocol"});
   ScannerConfig s;
   s.id = r.text("id");
   s.pose = {r.number("x"), r.number("y"), deg_to_rad(r.number("yaw_deg"))};
@@ -46,6 +46,9 @@ ScannerConfig read_scanner(const config::Reader& r) {
   r.require_range("latency_s", s.latency_s, 0.0, 10.0);
   s.dropout_prob = r.number_or("dropout_prob", 0.0);
   r.require_range("dropout_prob", s.dropout_prob, 0.0, 1.0);
+  const std::string protocol = r.text_or("protocol", "cola-a");
+  if (const auto p = kScanProtocolNames.parse(protocol)) s.protocol = *p;
+  else r.problem("protocol", "'" + protocol + "': want one of " + kScanProtocolNames.joined(", "));
   if (std::isfinite(fov_deg) && std::isfinite(res_deg) && res_deg > 0) {
     const double beams = fov_deg / res_deg;
     if (std::abs(beams - std::round(beams)) > 1e-6)

@@ -12,7 +12,8 @@
 //          rate_hz: 25, range_max_m: 20, noise_m: 0.01, port: 2111,
 //          latency_s: 0.2,               # optional, default 0
 //          range_min_m: 0.05,            # optional, default 0.05
-//          dropout_prob: 0.002}          # optional, default 0 (probability a beam has no echo)
+//          dropout_prob: 0.002,          # optional, default 0 (probability a beam has no echo)
+//          protocol: cola-a}             # optional, default cola-a (cola-a|cola-b|scip2)
 //     protected_area: [[x, y], ...]     # optional polygon (>= 3 vertices); default: the
 //                                       # square that bounds every scanner's range
 //
