@@ -1,4 +1,5 @@
 #include <fstream>
+#include <optional>
 #include <ostream>
 #include <sstream>
 
@@ -42,6 +43,20 @@ int run_timing(const TimingArgs& a, std::ostream& out, std::ostream& err) {
   const core::TimingFit& f = *r.fit;
   // Intervals are one-sided: t_r + t_r_ci and t_d + t_d_ci are the upper bounds,
   // a + a_ci (a_ci <= 0) the lower bound of the deceleration.
+  const double t_d_upper_s = f.t_d_s + f.t_d_ci_s;
+  std::optional<double> t_d_s, t_d_ci_s;  // null when the data cannot tell t_d
+  if (f.t_d_identifiable) {
+    t_d_s = f.t_d_s;
+    t_d_ci_s = f.t_d_ci_s;
+  } else {
+    // t_r and a come from the beam runs alone and stand; t_d does not.
+    err << "ssm_calc timing: " << a.csv_file
+        << ": warning: detection time not identifiable: the sensor stop lies no farther past the beam stop"
+        << " at higher speed (fitted t_d = " << f.t_d_s << " s, se " << f.se_t_d_s << " s); t_d <= " << t_d_upper_s
+        << " s at one-sided confidence " << a.confidence
+        << (t_d_upper_s < 0.0 ? ", below 0: check the sensor_stop column" : "")
+        << "; take the detection time from another measurement\n";
+  }
   const common::Json coefficients = {{"c0_mm", f.c0_mm},       {"c1_mm", f.c1_mm},   {"c2_mm", f.c2_mm},
                                      {"se_c1_mm", f.se_c1_mm}, {"se_c2_mm", f.se_c2_mm}, {"e0_mm", f.e0_mm},
                                      {"t_d_s", f.t_d_s},       {"se_t_d_s", f.se_t_d_s}, {"k_beam", f.k_beam},
@@ -51,8 +66,11 @@ int run_timing(const TimingArgs& a, std::ostream& out, std::ostream& err) {
       {"t_r_ci_s", f.t_r_ci_s},
       {"a_m_s2", f.a_mm_s2 / 1000.0},
       {"a_ci_m_s2", f.a_ci_mm_s2 / 1000.0},
-      {"t_d_s", f.t_d_s},
-      {"t_d_ci_s", f.t_d_ci_s},
+      {"t_d_s", t_d_s},
+      {"t_d_ci_s", t_d_ci_s},
+      {"detection_identifiable", f.t_d_identifiable},
+      {"detection_estimate_s", f.t_d_s},
+      {"detection_upper_bound_s", t_d_upper_s},
       {"confidence", a.confidence},
       {"v100_mm_s", f.v100_mm_s},
       {"travel_sign", f.travel_sign},

@@ -186,10 +186,9 @@ TimingResult fit_stop_positions(const std::vector<StopRun>& runs, const TimingOp
   f.e0_mm = qd->beta(0);
   f.t_d_s = qd->beta(1);
   f.se_t_d_s = std::sqrt(qd->cov(1, 1));
-  if (f.t_d_s < 0.0) {
-    res.error = "fit implies a negative detection time (t_d = " + std::to_string(f.t_d_s) + " s)";
-    return res;
-  }
+  // Differences that do not grow with speed (as in real testbed data) say
+  // nothing about t_d beyond an upper bound; the beam fit above stands.
+  f.t_d_identifiable = f.t_d_s >= 0.0;
   f.k_pair = student_t_quantile(opt.confidence, f.paired_runs - 2.0);
   f.t_d_ci_s = f.k_pair * f.se_t_d_s;
   res.fit = f;

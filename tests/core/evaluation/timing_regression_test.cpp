@@ -113,14 +113,26 @@ TEST(TimingRegression, Errors) {
     neg.push_back({v, 50.0 * i - 200.0 * i * i, 50.0 * i - 200.0 * i * i - 0.05 * v});
   }
   EXPECT_NE(fit_stop_positions(neg, {}).error.find("negative reaction time"), std::string::npos);
-  // Sensor chain stopping earlier than the beam: negative detection time.
-  auto runs = synthetic(1);
-  for (auto& r : runs)
-    if (r.sensor_stop_mm) r.sensor_stop_mm = *r.beam_stop_mm - 0.05 * r.speed_mm_s;
-  EXPECT_NE(fit_stop_positions(runs, {}).error.find("negative detection time"), std::string::npos);
   TimingOptions o;
   o.confidence = 1.0;
   EXPECT_NE(fit_stop_positions(synthetic(1), o).error.find("confidence"), std::string::npos);
+}
+
+TEST(TimingRegression, NegativeDetectionSlopeIsNotIdentifiableButTheBeamFitStands) {
+  // Sensor chain stopping earlier than the beam by 0.05 s * v (exact): slope -0.05 s.
+  auto runs = synthetic(1);
+  for (auto& r : runs)
+    if (r.sensor_stop_mm) r.sensor_stop_mm = *r.beam_stop_mm - 0.05 * r.speed_mm_s;
+  const auto res = fit_stop_positions(runs, {});
+  ASSERT_TRUE(res.fit) << res.error;
+  EXPECT_FALSE(res.fit->t_d_identifiable);
+  EXPECT_NEAR(res.fit->t_d_s, -0.05, 1e-9);
+  // The beam runs are those of the identifiable case, so t_r and a are too.
+  const auto ref = fit_stop_positions(synthetic(1), {});
+  ASSERT_TRUE(ref.fit && ref.fit->t_d_identifiable);
+  EXPECT_EQ(res.fit->t_r_s, ref.fit->t_r_s);
+  EXPECT_EQ(res.fit->a_mm_s2, ref.fit->a_mm_s2);
+  EXPECT_EQ(res.fit->t_r_ci_s, ref.fit->t_r_ci_s);
 }
 
 TEST(TimingCsv, ParsesWithEmptyCells) {

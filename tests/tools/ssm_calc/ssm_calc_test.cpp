@@ -183,12 +183,95 @@ TEST(SsmCalcTiming, RecoversKnownParametersWithinTheIntervals) {
     EXPECT_EQ(v["beam_runs"].get<int>(), 9);
     EXPECT_EQ(v["paired_runs"].get<int>(), 8);
     EXPECT_EQ(v["travel_sign"].get<int>(), sign);
+    // A positive slope is identified: no warning, the estimate is t_d and the bound t_d + t_d_ci.
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(v["detection_identifiable"], true);
+    EXPECT_EQ(v["detection_estimate_s"].get<double>(), t_d);
+    EXPECT_DOUBLE_EQ(v["detection_upper_bound_s"].get<double>(), t_d + t_d_ci);
   }
   // A lower confidence gives narrower intervals.
   const std::string csv = write_csv("stops.csv", synthetic_csv(-1));
   Json hi = parse(run("timing --csv " + csv).out);
   Json lo = parse(run("timing --csv " + csv + " --confidence 0.9").out);
   EXPECT_LT(lo["t_r_ci_s"].get<double>(), hi["t_r_ci_s"].get<double>());
+}
+
+// Real stop positions (e.g. a testbed's published ones) whose sensor-minus-beam
+// differences do not grow with speed: the detection-time slope comes out
+// negative. Built by hand so that every number follows on paper, at
+// --confidence 0.95 (t quantiles from a table: t(0.95, 2) = 2.919986,
+// t(0.95, 3) = 2.353363). V_100 = 1000 mm/s, i = 0.2 .. 1.0 (k = 5 i = 1..5),
+// travel toward smaller coordinates (s = -1), c0 = 1500 mm.
+//   Beam: t_r = 0.1 s, a = 2.5 m/s^2 -> c1 = V t_r = 100 mm, c2 = V^2 / (2a) = 200 mm;
+//   beam = 1500 - (100 i + 200 i^2) + r, r = 0.1 (-1, 2, 0, -2, 1) mm, which is
+//   orthogonal to 1, k and k^2 (sums 0, 0, 0), so the fit returns c1, c2 exactly:
+//   1472 - 0.1, 1428 + 0.2, 1368, 1292 - 0.2, 1200 + 0.1.
+//   sigma^2 = RSS / (5 - 3) = 0.1 / 2 = 0.05. With the orthogonal polynomials
+//   P1 = k - 3 (sum of squares 10), P2 = (k - 3)^2 - 2 (14): the k^2 coefficient is
+//   that of P2 (var sigma^2/14), the k coefficient a1 - 6 a2 (var sigma^2 (1/10 + 36/14)
+//   = sigma^2 187/70); per i (c1 = 5 b_k, c2 = 25 b_k2):
+//   se_c1 = sqrt(0.05 * 25 * 187/70) = 1.827371 mm, se_c2 = sqrt(0.05 * 625/14) = 1.494036 mm.
+//   t_r_ci = 2.919986 * 1.827371 / 1000 = 0.005335898 s;
+//   a_ci = 1e6 / (2 (200 + 2.919986 * 1.494036)) - 2500 = 1e6 / 408.72513 - 2500
+//        = -53.36793 mm/s^2 = -0.05336793 m/s^2.
+//   Sensor: s (sensor - beam) = 20 - 0.0005 v + q, q = (2, -1, -2, -1, 2) mm (orthogonal
+//   to 1 and v), i.e. 21.9, 18.8, 17.7, 18.6, 21.5 mm: shrinking slightly with speed.
+//   sensor = beam - that = 1450.0, 1409.4, 1350.3, 1273.2, 1178.6.
+//   t_d = -0.0005 s; sigma^2 = 14 / (5 - 2); sum (v - 600)^2 = 400000 mm^2/s^2;
+//   se_t_d = sqrt(14/3 / 400000) = 0.003415650 s;
+//   bound = -0.0005 + 2.353363 * 0.003415650 = -0.0005 + 0.008038266 = 0.007538266 s.
+constexpr const char* kShrinkingDifferencesCsv =
+    "speed,beam_stop,sensor_stop\n"
+    "200,1471.9,1450.0\n"
+    "400,1428.2,1409.4\n"
+    "600,1368.0,1350.3\n"
+    "800,1291.8,1273.2\n"
+    "1000,1200.1,1178.6\n";
+
+TEST(SsmCalcTiming, DetectionTimeNotIdentifiableStillPrintsReactionAndDeceleration) {
+  const std::string csv = write_csv("shrinking.csv", kShrinkingDifferencesCsv);
+  const CalcRun r = run("timing --confidence 0.95 --csv " + csv);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  Json v = parse(r.out);
+  EXPECT_NEAR(v["t_r_s"].get<double>(), 0.1, 1e-9);
+  EXPECT_NEAR(v["t_r_ci_s"].get<double>(), 0.005335898, 1e-8);
+  EXPECT_NEAR(v["a_m_s2"].get<double>(), 2.5, 1e-9);
+  EXPECT_NEAR(v["a_ci_m_s2"].get<double>(), -0.05336793, 1e-7);
+  EXPECT_TRUE(v["t_d_s"].is_null()) << v["t_d_s"];
+  EXPECT_TRUE(v["t_d_ci_s"].is_null()) << v["t_d_ci_s"];
+  EXPECT_EQ(v["detection_identifiable"], false);
+  EXPECT_NEAR(v["detection_estimate_s"].get<double>(), -0.0005, 1e-9);
+  EXPECT_NEAR(v["detection_upper_bound_s"].get<double>(), 0.007538266, 1e-8);
+  EXPECT_EQ(v["travel_sign"].get<int>(), -1);
+  EXPECT_EQ(v["beam_runs"].get<int>(), 5);
+  EXPECT_EQ(v["paired_runs"].get<int>(), 5);
+  EXPECT_NEAR(v["coefficients"]["t_d_s"].get<double>(), -0.0005, 1e-9);  // the raw fit is kept
+  EXPECT_NEAR(v["coefficients"]["e0_mm"].get<double>(), 20.0, 1e-6);
+  // The warning names the file, says why, and gives the estimate and the bound.
+  EXPECT_NE(r.err.find(csv), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("warning: detection time not identifiable"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("t_d = -0.0005 s"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("t_d <= 0.00753827 s"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("below 0"), std::string::npos) << r.err;
+}
+
+TEST(SsmCalcTiming, DetectionBoundBelowZeroIsFlagged) {
+  // The same beam runs, the differences shrinking by 0.01 s * v with no scatter:
+  // the bound is the estimate itself, -0.01 s, which no sensor chain can have.
+  std::ostringstream s;
+  s << "speed,beam_stop,sensor_stop\n";
+  const double beam[] = {1471.9, 1428.2, 1368.0, 1291.8, 1200.1};
+  for (int k = 1; k <= 5; ++k) {
+    const double v = 200.0 * k;
+    s << v << "," << beam[k - 1] << "," << beam[k - 1] - (20.0 - 0.01 * v) << "\n";
+  }
+  const CalcRun r = run("timing --csv " + write_csv("below.csv", s.str()));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  Json v = parse(r.out);
+  EXPECT_EQ(v["detection_identifiable"], false);
+  EXPECT_NEAR(v["detection_upper_bound_s"].get<double>(), -0.01, 1e-9);
+  EXPECT_NEAR(v["t_r_s"].get<double>(), 0.1, 1e-9);
+  EXPECT_NE(r.err.find("below 0: check the sensor_stop column"), std::string::npos) << r.err;
 }
 
 TEST(SsmCalcTiming, ClearErrors) {

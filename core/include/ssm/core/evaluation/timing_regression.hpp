@@ -7,7 +7,9 @@
 // an empty cell means no run). The travel direction is taken from the fit, so the
 // sign convention of positions does not matter. One-sided intervals at confidence C
 // with k the Student t quantile (dof = n - p): CI = f(c + k se) - f(c), toward
-// the larger t_r and t_d and the smaller a (so a_ci <= 0).
+// the larger t_r and t_d and the smaller a (so a_ci <= 0). t_r and a come from
+// the beam runs alone; a negative t_d slope (differences that do not grow with
+// speed) leaves them valid and marks t_d not identifiable instead of failing.
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,11 +44,14 @@ struct TimingFit {
   double t_r_s = 0, t_r_ci_s = 0;
   double a_mm_s2 = 0, a_ci_mm_s2 = 0;           // a_ci <= 0: toward the smaller deceleration
   double t_d_ci_s = 0;
+  // false when t_d_s < 0: t_d_s is then only the estimate, t_d_s + t_d_ci_s its
+  // one-sided upper bound, and the detection time must come from elsewhere.
+  bool t_d_identifiable = true;
 };
 
 struct TimingResult {
   std::optional<TimingFit> fit;
-  std::string error;  // too few points, a fit implying negative time or deceleration, ...
+  std::string error;  // too few points, negative reaction time, non-positive deceleration, ...
 };
 TimingResult fit_stop_positions(const std::vector<StopRun>& runs, const TimingOptions& opt);
 
