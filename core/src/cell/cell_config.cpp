@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "ssm/core/cell/device_profile.hpp"
+
 namespace ssm::core::inline cell {
 
 int ScannerConfig::beam_count() const {
@@ -19,18 +21,17 @@ const ScannerConfig* CellConfig::find_scanner(const std::string& id) const {
 
 namespace {
 
-ScannerConfig read_scanner(const config::Reader& r) {
-  r.reject_unknown({"id", "x", "y", "yaw_deg", "fov_deg", "resolution_deg", "rate_hz",
+// The entry's own keys (after any device profile was merged in).
+ScannerConfig read_scanner_keys(const config::Reader& r) {
+  r.reject_unknown({"id", "x", "y", "yaw_deg", "fov_deg", "start_deg", "end_deg", "resolution_deg", "rate_hz",
                     "range_max_m", "range_min_m", "noise_m", "port", "latency_s", "dropout_prob", "protocol"});
   ScannerConfig s;
   s.id = r.text("id");
   s.pose = {r.number("x"), r.number("y"), deg_to_rad(r.number("yaw_deg"))};
-  const double fov_deg = r.number("fov_deg");
-  r.require_range("fov_deg", fov_deg, 1.0, 360.0);
-  const double res_deg = r.number("resolution_deg");
-  r.require_range("resolution_deg", res_deg, 0.01, 10.0);
-  s.fov_rad = deg_to_rad(fov_deg);
-  s.resolution_rad = deg_to_rad(res_deg);
+  const AngularRange a = read_angular_range(r);
+  s.start_rad = deg_to_rad(a.start_deg);
+  s.fov_rad = deg_to_rad(a.end_deg - a.start_deg);
+  s.resolution_rad = deg_to_rad(a.resolution_deg);
   s.rate_hz = r.number("rate_hz");
   r.require_range("rate_hz", s.rate_hz, 0.1, 1000.0);
   s.range_max_m = r.number("range_max_m");
@@ -39,22 +40,50 @@ ScannerConfig read_scanner(const config::Reader& r) {
   r.require_non_negative("range_min_m", s.range_min_m);
   s.noise_m = r.number("noise_m");
   r.require_non_negative("noise_m", s.noise_m);
-  const long long port = r.integer("port");
-  if (port < 1 || port > 65535) r.problem("port", "must be a TCP port in 1..65535");
-  s.port = static_cast<int>(port);
+  s.port = read_port(r);
   s.latency_s = r.number_or("latency_s", 0.0);
   r.require_range("latency_s", s.latency_s, 0.0, 10.0);
   s.dropout_prob = r.number_or("dropout_prob", 0.0);
   r.require_range("dropout_prob", s.dropout_prob, 0.0, 1.0);
-  const std::string protocol = r.text_or("protocol", "cola-a");
-  if (const auto p = kScanProtocolNames.parse(protocol)) s.protocol = *p;
-  else r.problem("protocol", "'" + protocol + "': want one of " + kScanProtocolNames.joined(", "));
-  if (std::isfinite(fov_deg) && std::isfinite(res_deg) && res_deg > 0) {
-    const double beams = fov_deg / res_deg;
-    if (std::abs(beams - std::round(beams)) > 1e-6)
-      r.problem("resolution_deg", "must divide fov_deg into a whole number of steps");
-  }
+  s.protocol = read_scan_protocol(r, ScanProtocol::kColaA);
   return s;
+}
+
+// The profile's keys under the entry's: the entry overrides, and an entry's
+// fov_deg replaces the profile's start/end (and start/end its fov_deg).
+YAML::Node merge_profile(const YAML::Node& profile, const config::Reader& entry) {
+  const bool own_fov = entry.has("fov_deg"), own_ends = entry.has("start_deg") || entry.has("end_deg");
+  YAML::Node merged(YAML::NodeType::Map);
+  for (const auto& kv : profile) {
+    const std::string k = kv.first.as<std::string>("");
+    if (entry.has(k) || (own_fov && (k == "start_deg" || k == "end_deg")) || (own_ends && k == "fov_deg")) continue;
+    merged[k] = kv.second;
+  }
+  for (const auto& kv : entry.node())
+    if (kv.first.as<std::string>("") != "device") merged[kv.first] = kv.second;
+  return merged;
+}
+
+ScannerConfig read_scanner(const config::Reader& r, const std::filesystem::path& file) {
+  if (!r.has("device")) return read_scanner_keys(r);
+  const std::string device = r.text("device");
+  const auto path = find_device_profile(file, device);
+  if (!path) {
+    std::string where;
+    for (const auto& p : device_profile_candidates(file, device)) where += (where.empty() ? "" : ", ") + p.string();
+    r.problem("device", "'" + device + "': no device profile" +
+                            (where.empty() ? std::string(" (want a name or a .yaml path)") : " (looked for " + where + ")"));
+    return {};
+  }
+  config::Errors& errors = r.errors();
+  const std::size_t before = errors.size();
+  const auto root = config::load_yaml_file(*path, errors);
+  if (!root) return {};
+  const YAML::Node& top = *root;
+  const config::Reader profile(top["device"], path->string() + ": device", errors);
+  read_device_profile(profile, path->stem().string());  // its problems, by the profile's own keys
+  if (errors.size() > before) return {};
+  return read_scanner_keys(config::Reader(merge_profile(profile.node(), r), r.path(), errors));
 }
 
 Polygon bounding_square(const std::vector<ScannerConfig>& scanners) {
@@ -71,7 +100,7 @@ Polygon bounding_square(const std::vector<ScannerConfig>& scanners) {
 
 }  // namespace
 
-CellConfig read_cell(const config::Reader& r) {
+CellConfig read_cell(const config::Reader& r, const std::filesystem::path& file) {
   CellConfig cell;
   if (!r.valid()) return cell;
   r.reject_unknown({"name", "objects", "scanners", "protected_area"});
@@ -95,10 +124,10 @@ CellConfig read_cell(const config::Reader& r) {
   std::set<std::string> ids;
   std::set<int> ports;
   for (const auto& s : scanners) {
-    cell.scanners.push_back(read_scanner(s));
+    cell.scanners.push_back(read_scanner(s, file));
     const auto& sc = cell.scanners.back();
     if (!sc.id.empty() && !ids.insert(sc.id).second) s.problem("id", "duplicate scanner id '" + sc.id + "'");
-    if (sc.port > 0 && !ports.insert(sc.port).second) s.problem("port", "duplicate port");
+    if (sc.port > 0 && !ports.insert(sc.port).second) s.problem("port", "duplicate port " + std::to_string(sc.port) + " (each scanner needs its own; a device profile's port is only a default)");
   }
   if (r.has("protected_area")) {
     const YAML::Node& pa = r.node()["protected_area"];
@@ -138,9 +167,9 @@ CellConfig read_cell_section(const config::Reader& parent, const std::filesystem
       return {};
     }
     config::Reader top(*root, "", errors);
-    return read_cell(top.child("cell"));
+    return read_cell(top.child("cell"), cell_file);
   }
-  return read_cell(parent.child("cell"));
+  return read_cell(parent.child("cell"), file);
 }
 
 CellConfig load_cell_file(const std::filesystem::path& file) {
@@ -149,7 +178,7 @@ CellConfig load_cell_file(const std::filesystem::path& file) {
   CellConfig cell;
   if (root) {
     config::Reader top(*root, "", errors);
-    cell = read_cell(top.child("cell"));
+    cell = read_cell(top.child("cell"), file);
   }
   if (!errors.empty()) throw config::ConfigError(file.string(), std::move(errors));
   return cell;

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "ssm/core/cell/scan_points.hpp"
+
 namespace ssm::core {
 namespace {
 
@@ -63,6 +65,53 @@ TEST(CellConfig, CellSectionMayNameACellFile) {
   EXPECT_TRUE(errors.empty()) << errors.to_string();
   EXPECT_EQ(cell.name, "nist_testbed");
   EXPECT_EQ(cell.scanners.size(), 2u);
+}
+
+TEST(CellConfig, StartAndEndGiveAnAsymmetricRange) {
+  config::Errors errors;
+  const YAML::Node root = YAML::Load(R"(
+scanners:
+  - {id: a, x: 0, y: 0, yaw_deg: 90, start_deg: -30, end_deg: 60, resolution_deg: 0.5, rate_hz: 10,
+     range_max_m: 5, noise_m: 0, port: 3000}
+)");
+  const CellConfig cell = read_cell(config::Reader(root, "cell", errors));
+  ASSERT_TRUE(errors.empty()) << errors.to_string();
+  const ScannerConfig& s = cell.scanners[0];
+  EXPECT_EQ(s.beam_count(), 181);  // 90 deg / 0.5 deg + 1
+  EXPECT_NEAR(s.angle_min_rad(), deg_to_rad(-30.0), 1e-12);
+  EXPECT_NEAR(s.bearing_rad(180), deg_to_rad(60.0), 1e-12);
+  EXPECT_NEAR(s.fov_rad, deg_to_rad(90.0), 1e-12);
+  // Beams and the FOV test follow the range: scanner-frame bearing 50 deg
+  // (robot frame 140 deg) is beam 160; -40 deg is outside.
+  const ScanProjector proj(s);
+  EXPECT_EQ(proj.beam_towards(polar_to_point(s.pose, deg_to_rad(50.0), 2.0)), 160);
+  EXPECT_EQ(proj.beam_towards(polar_to_point(s.pose, deg_to_rad(-40.0), 2.0)), -1);
+}
+
+TEST(CellConfig, TheRangeIsFovOrStartAndEndNamedByKey) {
+  config::Errors errors;
+  const YAML::Node root = YAML::Load(R"(
+scanners:
+  - {id: a, x: 0, y: 0, yaw_deg: 0, fov_deg: 90, start_deg: -30, end_deg: 60, resolution_deg: 0.5,
+     rate_hz: 10, range_max_m: 5, noise_m: 0, port: 3000}
+  - {id: b, x: 0, y: 0, yaw_deg: 0, resolution_deg: 0.5, rate_hz: 10, range_max_m: 5, noise_m: 0, port: 3001}
+  - {id: c, x: 0, y: 0, yaw_deg: 0, start_deg: -30, resolution_deg: 0.5, rate_hz: 10, range_max_m: 5,
+     noise_m: 0, port: 3002}
+  - {id: d, x: 0, y: 0, yaw_deg: 0, start_deg: 10, end_deg: 5, resolution_deg: 0.5, rate_hz: 10,
+     range_max_m: 5, noise_m: 0, port: 3003}
+  - {id: e, x: 0, y: 0, yaw_deg: 0, start_deg: -30, end_deg: 60.2, resolution_deg: 0.5, rate_hz: 10,
+     range_max_m: 5, noise_m: 0, port: 3004}
+)");
+  read_cell(config::Reader(root, "cell", errors));
+  const std::string all = errors.to_string();
+  EXPECT_NE(all.find("cell.scanners[0].start_deg: give either fov_deg or start_deg + end_deg, not both"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find("cell.scanners[1].fov_deg: missing (give fov_deg, or start_deg and end_deg)"),
+            std::string::npos) << all;
+  EXPECT_NE(all.find("cell.scanners[2].end_deg: missing"), std::string::npos) << all;
+  EXPECT_NE(all.find("cell.scanners[3].end_deg: must be 1..360 deg after start_deg"), std::string::npos) << all;
+  EXPECT_NE(all.find("cell.scanners[4].resolution_deg: must divide end_deg - start_deg"), std::string::npos) << all;
+  EXPECT_EQ(errors.size(), 5u) << all;
 }
 
 TEST(CellConfig, DefaultProtectedAreaBoundsTheScannerRanges) {

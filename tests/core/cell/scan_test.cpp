@@ -50,7 +50,49 @@ TEST(ScanCheck, RejectsWrongBeamCountAndAngles) {
   EXPECT_NE(c.reason.find("541 beams, configured 1081"), std::string::npos) << c.reason;
   scan = good(s);
   scan.angle_increment_rad *= 2;
-  EXPECT_FALSE(check_scan(scan, s).ok);
+  c = check_scan(scan, s);
+  EXPECT_FALSE(c.ok);
+  EXPECT_NE(c.reason.find("angles differ: increment 0.5 deg, configured 0.25 deg"), std::string::npos) << c.reason;
+}
+
+namespace {
+// The geometry of a public Hokuyo URG recording whose scans a symmetric cell
+// entry refused: beam 0 at -34.5 deg, 245 beams in URG-04LX steps of
+// 360/1024 = 0.3515625 deg, so the last beam is at -34.5 + 244 x 0.3515625 =
+// +51.28125 deg (the recording's "+51.3").
+constexpr double kStartDeg = -34.5, kStepDeg = 0.3515625, kEndDeg = 51.28125;
+constexpr int kBeams = 245;
+
+ScannerConfig read_one(const std::string& range_keys) {
+  ssm::config::Errors errors;
+  const YAML::Node root = YAML::Load("scanners:\n  - {id: urg, x: 0, y: 0, yaw_deg: 0, " + range_keys +
+                                     ", resolution_deg: 0.3515625, rate_hz: 10, range_max_m: 5.6, noise_m: 0.03,"
+                                     " port: 10940}\n");
+  const CellConfig cell = read_cell(ssm::config::Reader(root, "cell", errors));
+  EXPECT_TRUE(errors.empty()) << errors.to_string();
+  return cell.scanners.at(0);
+}
+
+Scan recorded_scan() {
+  return {"urg", 1, deg_to_rad(kStartDeg), deg_to_rad(kStepDeg), std::vector<float>(kBeams, 2.0f)};
+}
+}  // namespace
+
+TEST(ScanCheck, AnAsymmetricRangeAcceptsTheRecordingsScans) {
+  const ScannerConfig s = read_one("start_deg: -34.5, end_deg: 51.28125");
+  EXPECT_EQ(s.beam_count(), kBeams);
+  EXPECT_NEAR(s.bearing_rad(kBeams - 1), deg_to_rad(kEndDeg), 1e-12);
+  const ScanCheck c = check_scan(recorded_scan(), s);
+  EXPECT_TRUE(c.ok) << c.reason;
+}
+
+TEST(ScanCheck, ASymmetricEntryRefusesThemNamingTheStartAngle) {
+  // The same extent (85.78125 deg, 245 beams), centred: beam 0 at -42.890625 deg.
+  const ScannerConfig s = read_one("fov_deg: 85.78125");
+  ASSERT_EQ(s.beam_count(), kBeams);
+  const ScanCheck c = check_scan(recorded_scan(), s);
+  EXPECT_FALSE(c.ok);
+  EXPECT_EQ(c.reason, "scanner 'urg': angles differ: start angle (beam 0) -34.5 deg, configured -42.890625 deg");
 }
 
 TEST(ScanPoints, BeamsLandInTheRobotFrame) {
