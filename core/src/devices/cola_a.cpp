@@ -1,5 +1,6 @@
 #include "ssm/core/devices/cola_a.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdio>
@@ -24,7 +25,7 @@ std::vector<std::string_view> tokenize(std::string_view body) {
 // Reads tokens in order; the first failure is remembered and later reads are no-ops.
 class Cursor {
  public:
-  explicit Cursor(std::vector<std::string_view> tokens) : tokens_(std::move(tokens)) {}
+  explicit Cursor(std::string_view body) : body_(body), tokens_(tokenize(body)) {}
 
   bool failed() const { return !error_.empty(); }
   const std::string& error() const { return error_; }
@@ -77,6 +78,31 @@ class Cursor {
     }
     return n;
   }
+  // A length-prefixed string (device name, comment): exactly `len` bytes
+  // after the length token and its one separator, spaces included, followed
+  // by a separator or the end. Tokens inside it are skipped.
+  std::string_view counted_string(const char* what, std::uint32_t len) {
+    if (failed()) return {};
+    if (pos_ == 0) {
+      fail(std::string(what) + ": no length before it");
+      return {};
+    }
+    const std::string_view prev = tokens_[pos_ - 1];
+    const std::size_t start = static_cast<std::size_t>(prev.data() + prev.size() - body_.data()) + 1;
+    if (len == 0) return {};
+    if (start > body_.size() || body_.size() - start < len) {
+      fail(std::string("truncated: ") + what + " has length " + std::to_string(len) + " but only " +
+           std::to_string(start > body_.size() ? 0 : body_.size() - start) + " bytes left");
+      return {};
+    }
+    const std::size_t end = start + len;
+    if (end < body_.size() && body_[end] != ' ') {
+      fail(std::string(what) + ": length " + std::to_string(len) + " ends inside a token");
+      return {};
+    }
+    while (pos_ < tokens_.size() && static_cast<std::size_t>(tokens_[pos_].data() - body_.data()) < end) ++pos_;
+    return body_.substr(start, len);
+  }
   bool flag(const char* what) {
     const std::uint32_t v = hex(what);
     if (!failed() && v > 1) fail(std::string(what) + ": flag must be 0 or 1, got " + std::to_string(v));
@@ -84,6 +110,7 @@ class Cursor {
   }
 
  private:
+  std::string_view body_;
   std::vector<std::string_view> tokens_;
   std::size_t pos_ = 0;
   std::string error_;
@@ -150,7 +177,7 @@ std::optional<float> hex_to_float(std::string_view token) {
 }
 
 Parsed parse_telegram(std::string_view body) {
-  Cursor c(tokenize(body));
+  Cursor c(body);
   const std::string_view cmd = c.token("command");
   if (c.failed()) return ParseError{"empty telegram"};
   const std::string_view what = c.token("command name");
@@ -193,17 +220,17 @@ Parsed parse_telegram(std::string_view body) {
     for (int i = 0; i < 7 && !c.failed(); ++i) pos.push_back(c.hex("position value"));
     t.position = pos;
   }
+  // Name and comment are read by their length: a factory-default LMS1xx
+  // sends "1 B not defined" (11 characters, one space).
   if (c.flag("name flag")) {
     const std::uint32_t len = c.hex("name length");
-    const std::string_view name = c.token("name");
-    if (!c.failed() && name.size() != len) c.fail("name: length " + std::to_string(len) + " but " + std::to_string(name.size()) + " characters");
-    t.device_name = std::string(name);
+    if (!c.failed() && len > kMaxStringBytes) c.fail("name length " + std::to_string(len) + " exceeds limit");
+    t.device_name = std::string(c.counted_string("name", len));
   }
   if (c.flag("comment flag")) {
     const std::uint32_t len = c.hex("comment length");
-    const std::string_view text = c.token("comment");
-    if (!c.failed() && text.size() != len) c.fail("comment: length " + std::to_string(len) + " but " + std::to_string(text.size()) + " characters");
-    t.comment = std::string(text);
+    if (!c.failed() && len > kMaxStringBytes) c.fail("comment length " + std::to_string(len) + " exceeds limit");
+    t.comment = std::string(c.counted_string("comment", len));
   }
   if (c.flag("time flag")) {
     DeviceTime dt;
@@ -380,6 +407,8 @@ std::variant<DecodedScan, ParseError> decode_scan(const ScanTelegram& t) {
     const double mm = static_cast<double>(v) * dist->scale + dist->offset;
     s.ranges_m.push_back(v == 0 || mm <= 0.0 ? 0.0f : static_cast<float>(mm * 1e-3));
   }
+  for (const auto& ch : t.channels16)
+    if (ch.name.rfind("DIST", 0) == 0 && ch.name != "DIST1") ++s.extra_echoes;
   const Channel* rssi = t.find16("RSSI1");
   if (!rssi) {
     for (const auto& ch : t.channels8)
@@ -393,6 +422,33 @@ std::variant<DecodedScan, ParseError> decode_scan(const ScanTelegram& t) {
     for (const auto v : rssi->values) s.intensities.push_back(static_cast<float>(v * rssi->scale + rssi->offset));
   }
   return s;
+}
+
+ScanTelegram emulated_telegram(const EmulatedGeometry& g, const EmulatedScan& s) {
+  ScanTelegram t;
+  t.serial = g.serial;
+  t.telegram_counter = s.counter;
+  t.scan_counter = s.counter;
+  t.time_since_startup_us = static_cast<std::uint32_t>(s.device_scan_us);  // the 32-bit device counter wraps
+  t.time_of_transmission_us = static_cast<std::uint32_t>(s.device_transmission_us);
+  t.scan_frequency = static_cast<std::uint32_t>(std::lround(g.rate_hz * 100.0));
+  t.measurement_frequency =
+      static_cast<std::uint32_t>(std::lround(g.rate_hz * 2.0 * std::numbers::pi / g.resolution_rad / 100.0));
+  const std::int32_t start = cola_angle_from_frame_rad(g.angle_min_rad);
+  const auto step = static_cast<std::uint32_t>(std::lround(g.resolution_rad * 180.0 / std::numbers::pi * 1e4));
+  Channel dist{"DIST1", 1.0f, 0.0f, start, step, {}};
+  Channel rssi{"RSSI1", 1.0f, 0.0f, start, step, {}};
+  dist.values.reserve(s.ranges_m.size());
+  rssi.values.reserve(s.ranges_m.size());
+  for (std::size_t i = 0; i < s.ranges_m.size(); ++i) {
+    const long mm = std::lround(s.ranges_m[i] * 1000.0);
+    dist.values.push_back(static_cast<std::uint32_t>(std::clamp(mm, 0L, 65535L)));
+    const float rs = i < s.intensities.size() ? s.intensities[i] : 0.0f;
+    rssi.values.push_back(static_cast<std::uint32_t>(std::clamp(std::lround(rs), 0L, 65535L)));
+  }
+  t.channels16.push_back(std::move(dist));
+  t.channels16.push_back(std::move(rssi));
+  return t;
 }
 
 }  // namespace ssm::core::devices::cola

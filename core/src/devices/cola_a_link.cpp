@@ -1,8 +1,5 @@
 #include "ssm/core/devices/cola_a_link.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <numbers>
 #include <utility>
 
 #include "ssm/core/devices/cola_a.hpp"
@@ -39,6 +36,7 @@ class ColaALink final : public ScannerLink {
     c.other = s.other;
     c.device_errors = s.device_errors;
     c.garbage_bytes = s.garbage_bytes;
+    c.extra_echoes = s.extra_echoes;
     return c;
   }
   std::int64_t device_clock_range_us() const override { return std::int64_t{1} << 32; }
@@ -73,30 +71,7 @@ class ColaAEmulator final : public ScannerEmulator {
 
   std::string scan_bytes(const EmulatedScan& s) override {
     if (!streaming_) return {};
-    cola::ScanTelegram t;
-    t.serial = g_.serial;
-    t.telegram_counter = s.counter;
-    t.scan_counter = s.counter;
-    t.time_since_startup_us = static_cast<std::uint32_t>(s.device_scan_us);  // the 32-bit device counter wraps
-    t.time_of_transmission_us = static_cast<std::uint32_t>(s.device_transmission_us);
-    t.scan_frequency = static_cast<std::uint32_t>(std::lround(g_.rate_hz * 100.0));
-    t.measurement_frequency =
-        static_cast<std::uint32_t>(std::lround(g_.rate_hz * 2.0 * std::numbers::pi / g_.resolution_rad / 100.0));
-    const std::int32_t start = cola::cola_angle_from_frame_rad(g_.angle_min_rad);
-    const auto step = static_cast<std::uint32_t>(std::lround(g_.resolution_rad * 180.0 / std::numbers::pi * 1e4));
-    cola::Channel dist{"DIST1", 1.0f, 0.0f, start, step, {}};
-    cola::Channel rssi{"RSSI1", 1.0f, 0.0f, start, step, {}};
-    dist.values.reserve(s.ranges_m.size());
-    rssi.values.reserve(s.ranges_m.size());
-    for (std::size_t i = 0; i < s.ranges_m.size(); ++i) {
-      const long mm = std::lround(s.ranges_m[i] * 1000.0);
-      dist.values.push_back(static_cast<std::uint32_t>(std::clamp(mm, 0L, 65535L)));
-      const float rs = i < s.intensities.size() ? s.intensities[i] : 0.0f;
-      rssi.values.push_back(static_cast<std::uint32_t>(std::clamp(std::lround(rs), 0L, 65535L)));
-    }
-    t.channels16.push_back(std::move(dist));
-    t.channels16.push_back(std::move(rssi));
-    return cola::format_telegram(t);
+    return cola::format_telegram(cola::emulated_telegram(g_, s));
   }
 
  private:

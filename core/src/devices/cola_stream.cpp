@@ -33,6 +33,7 @@ std::optional<StreamEvent> ScanStream::next() {
     return std::move(*err);
   }
   ++c_.scans;
+  c_.extra_echoes += std::get<DecodedScan>(decoded).extra_echoes;
   return std::move(std::get<DecodedScan>(decoded));
 }
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "ssm/core/devices/device_scan.hpp"
+#include "ssm/core/devices/scanner_emulator.hpp"
 
 namespace ssm::core::inline devices::cola {
 
@@ -32,6 +33,8 @@ inline constexpr std::size_t kMaxTelegramBytes = 256 * 1024;
 inline constexpr std::uint32_t kMaxValues = 16384;
 inline constexpr std::uint32_t kMaxChannels = 16;
 inline constexpr std::uint32_t kMaxEncoders = 8;
+// Device name and comment (SICK allows 16 and 128 characters; generous).
+inline constexpr std::uint32_t kMaxStringBytes = 256;
 
 struct Encoder {
   std::uint32_t position = 0;
@@ -49,6 +52,14 @@ struct Channel {
 
 struct DeviceTime {
   std::uint32_t year = 0, month = 0, day = 0, hour = 0, minute = 0, second = 0, microsecond = 0;
+};
+
+// Event info block (CoLa-B only; CoLa-A rejects a telegram that has one).
+struct EventInfo {
+  std::string type;  // 4 characters, e.g. "FDIN"
+  std::uint32_t encoder_position = 0;
+  std::uint32_t time_us = 0;
+  std::int32_t angle = 0;  // 1/10000 degree
 };
 
 struct ScanTelegram {
@@ -69,10 +80,13 @@ struct ScanTelegram {
   std::vector<Encoder> encoders;
   std::vector<Channel> channels16;
   std::vector<Channel> channels8;
-  std::optional<std::vector<std::uint32_t>> position;  // 7 tokens when present
+  // Position block when present, raw: CoLa-A its 7 tokens; CoLa-B 8 values
+  // (x, y, z, rotation x, y, z as float32 bits, rotation type, transmit-name flag).
+  std::optional<std::vector<std::uint32_t>> position;
   std::optional<std::string> device_name;
   std::optional<std::string> comment;
   std::optional<DeviceTime> time;
+  std::optional<EventInfo> event;
 
   const Channel* find16(std::string_view name) const;
 };
@@ -131,8 +145,13 @@ class Framer {
 using DecodedScan = DeviceScan;
 
 // DIST1 -> ranges (value x scale + offset, mm -> m; raw 0 stays 0), RSSI1 ->
-// intensities (same beam count required). Errors name the problem.
+// intensities (same beam count required); further echoes (DIST2..) are
+// counted in extra_echoes and not used. Errors name the problem.
 std::variant<DecodedScan, ParseError> decode_scan(const ScanTelegram& t);
+
+// The telegram an emulated scanner sends for one scan (either CoLa):
+// DIST1 in mm (scale 1.0) and RSSI1, 16-bit, every beam of the geometry.
+ScanTelegram emulated_telegram(const EmulatedGeometry& g, const EmulatedScan& s);
 
 // Frame angle (CCW from the scanner's x axis) <-> SICK 1/10000 degree.
 double frame_angle_rad(std::int32_t cola_angle);

@@ -1,5 +1,11 @@
 #pragma once
-// CoLa-B as a ScannerLink (driver side) and a ScannerEmulator (device side).
+// CoLa-B (binary, cola_b.hpp) as a ScannerLink (driver side) and a
+// ScannerEmulator (device side). Driver: on connect the binary
+// `sEN LMDscandata 1`; scans are binary `sSN LMDscandata` telegrams; stop
+// `sEN LMDscandata 0`. Emulator: answers `sEN LMDscandata 0|1` (sEA),
+// `sMN SetAccessMode` and `sMN Run` (sAN, success), `sRN SCdevicestate`
+// (sRA, ready) and `sRN LMPscancfg` (sRA, the geometry's frequency and
+// sector); anything else with `sFA` error code 3.
 #include <memory>
 
 #include "ssm/core/devices/scanner_emulator.hpp"

@@ -21,6 +21,7 @@ struct StreamCounters {
   std::uint64_t other = 0;       // non-scan telegrams (answers such as sEA, sFA)
   std::uint64_t device_errors = 0;  // sFA answers
   std::uint64_t garbage_bytes = 0;  // bytes outside STX..ETX
+  std::uint64_t extra_echoes = 0;   // echoes after the first (DIST2..), counted, not used
 };
 
 // One event of the stream: a scan, a non-scan telegram, or an error
