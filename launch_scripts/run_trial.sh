@@ -1,16 +1,25 @@
 #!/usr/bin/env bash
 # run_trial.sh SCENARIO OUTDIR [--mode static|dynamic|directional] [--tracker NAME]
 #              [--frames N] [--bin DIR] [--launch FILE]
+#              [--tracker-config FILE] [--monitor-config FILE]
 #
 # One simulated trial end to end (docs/DESIGN.md#launch-scripts), inside a private network
 # namespace (created here unless already inside one):
-#   1. background: ssm_sim --empty + two scanner_drivers + tracker --record-background
+#   1. background: ssm_sim --empty + one scanner_driver per scanner of the scenario's
+#      cell + tracker --record-background
 #   2. trial: ssm_logger, tracker, ssm_monitor, ssm_sim, scanner_drivers, robot_bridge
 #      (launch_scripts/cells/sim_trial.yaml via ssm_launch), for the scenario's duration_s less 2 s
 #   3. stop everything, the robot first (STOP, then the bridge, then the rest)
 #   4. ssm_report OUTDIR/trial.lcm --out OUTDIR
+# The drivers (id, port, protocol of each scanner) and the tracker config's accepted
+# senders come from the scenario's cell: launch_scripts/trial_cell.py writes the
+# launch files and the tracker config used into OUTDIR/launch/.
 # --launch FILE: the trial phase's launch file instead of cells/sim_trial.yaml (a
-# copy with changes, e.g. one process's env to run it under libfaketime).
+# copy with changes, e.g. one process's env to run it under libfaketime); the
+# drivers are inserted into it as into the shipped one.
+# --tracker-config / --monitor-config FILE: instead of the scenario's
+# trial.tracker_config / trial.monitor_config (default config/tracker/nist.yaml,
+# config/ssm_monitor/nist.yaml).
 # Leaves OUTDIR/trial.lcm, OUTDIR/report.json, OUTDIR/*.png, OUTDIR/background.yaml and
 # one log per process in OUTDIR/processes/{background,trial}/NAME.log.
 # Exit: 0 every event passed and no process crashed; 1 an event failed or a process
@@ -18,13 +27,14 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
-usage() { sed -n '2,3p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,4p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 die() { echo "run_trial.sh: $*" >&2; exit 2; }
 
 [[ $# -ge 2 ]] || usage
 scenario=$1 outdir=$2
 shift 2
 mode="" tracker=legs frames=50 bin=${SSM_BIN:-$root/build/bin} launch_file=$here/cells/sim_trial.yaml
+tracker_config="" monitor_config=""
 while [[ $# -gt 0 ]]; do
   case $1 in
     --mode) mode=${2:?--mode needs a value}; shift 2 ;;
@@ -32,6 +42,8 @@ while [[ $# -gt 0 ]]; do
     --frames) frames=${2:?--frames needs a value}; shift 2 ;;
     --bin) bin=${2:?--bin needs a value}; shift 2 ;;
     --launch) launch_file=${2:?--launch needs a value}; shift 2 ;;
+    --tracker-config) tracker_config=${2:?--tracker-config needs a value}; shift 2 ;;
+    --monitor-config) monitor_config=${2:?--monitor-config needs a value}; shift 2 ;;
     -h|--help) usage ;;
     *) die "unknown argument '$1'" ;;
   esac
@@ -46,7 +58,8 @@ bin=$(cd "$bin" 2>/dev/null && pwd) || die "binary directory '$bin' not found (b
 if [[ "${SSM_IN_NETNS:-}" != 1 ]]; then
   [[ $(id -u) == 0 ]] || die "needs root for a private network namespace (unshare --net); run as root or inside one with SSM_IN_NETNS=1"
   exec "$here/in_netns.sh" "$0" "$scenario" "$outdir" --tracker "$tracker" --frames "$frames" --bin "$bin" \
-      --launch "$launch_file" ${mode:+--mode "$mode"}
+      --launch "$launch_file" ${mode:+--mode "$mode"} ${tracker_config:+--tracker-config "$tracker_config"} \
+      ${monitor_config:+--monitor-config "$monitor_config"}
 fi
 
 missing=()
@@ -68,17 +81,25 @@ EOF
 mode=${mode:-$scenario_mode}
 case $mode in static|dynamic|directional) ;; *) die "--mode '$mode': want static, dynamic or directional" ;; esac
 
-export LCM_DEFAULT_URL='udpm://239.255.76.67:7667?ttl=0'
-launch=("$here/ssm_launch")
-vars=(--set "SCENARIO=$scenario" --set "OUTDIR=$outdir" --set "LCM_URL=$LCM_DEFAULT_URL"
-      --set "MODE=$mode" --set "TRACKER=$tracker" --set "FRAMES=$frames" --set "BIN=$bin")
-bg_cfg=(-c "$here/cells/sim_background.yaml" --set "SCENARIO=$scenario" --set "OUTDIR=$outdir"
-        --set "LCM_URL=$LCM_DEFAULT_URL" --set "FRAMES=$frames" --set "BIN=$bin")
 [[ -f $launch_file ]] || die "launch file '$launch_file' not found"
 launch_file=$(cd "$(dirname "$launch_file")" && pwd)/$(basename "$launch_file")
-trial_cfg=(-c "$launch_file" "${vars[@]}")
 cd "$root"  # relative config paths in the launch files are from the project root
-rm -rf "$outdir/processes" "$outdir/trial.lcm" "$outdir/report.json" "$outdir/background.yaml"
+rm -rf "$outdir/processes" "$outdir/trial.lcm" "$outdir/report.json" "$outdir/background.yaml" "$outdir/launch"
+
+# The scenario's cell: its drivers in copies of the launch files, the tracker config
+# accepting their senders (OUTDIR/launch/), the monitor config.
+cell_out=$(python3 "$here/trial_cell.py" "$scenario" "$outdir" --background "$here/cells/sim_background.yaml" \
+    --trial "$launch_file" ${tracker_config:+--tracker-config "$tracker_config"} \
+    ${monitor_config:+--monitor-config "$monitor_config"}) || die "cannot set up the cell of $scenario"
+cell_value() { sed -n "s/^$1=//p" <<<"$cell_out"; }
+
+export LCM_DEFAULT_URL='udpm://239.255.76.67:7667?ttl=0'
+launch=("$here/ssm_launch")
+common_vars=(--set "SCENARIO=$scenario" --set "OUTDIR=$outdir" --set "LCM_URL=$LCM_DEFAULT_URL"
+             --set "FRAMES=$frames" --set "BIN=$bin" --set "TRACKER_CONFIG=$(cell_value TRACKER_CONFIG)")
+bg_cfg=(-c "$outdir/launch/background.yaml" "${common_vars[@]}")
+trial_cfg=(-c "$outdir/launch/trial.yaml" "${common_vars[@]}" --set "MODE=$mode" --set "TRACKER=$tracker"
+           --set "MONITOR_CONFIG=$(cell_value MONITOR_CONFIG)")
 
 stopped=0
 stop_all() {
@@ -90,6 +111,7 @@ stop_all() {
 trap stop_all EXIT
 
 echo "== $(basename "$scenario" .yaml): mode $mode, tracker $tracker, ${duration_s} s -> $outdir"
+echo "   scanners $(cell_value SCANNERS); monitor $(cell_value MONITOR_CONFIG)"
 echo "-- background (empty cell, $frames frames per scanner)"
 if ! "${launch[@]}" "${bg_cfg[@]}" start; then
   "${launch[@]}" "${bg_cfg[@]}" stop >/dev/null || true

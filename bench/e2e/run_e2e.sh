@@ -93,20 +93,24 @@ EOF
 export LCM_DEFAULT_URL='udpm://239.255.76.67:7667?ttl=0'
 launch=("$root/launch_scripts/ssm_launch")
 common=(--set "SCENARIO=$scenario" --set "OUTDIR=$outdir" --set "LCM_URL=$LCM_DEFAULT_URL" --set "BIN=$bin")
-bg_cfg=(-c "$root/launch_scripts/cells/sim_background.yaml" "${common[@]}" --set "FRAMES=$frames")
-trial_launch=$root/launch_scripts/cells/sim_trial.yaml
+# The trial runner's launch files and tracker config for the scenario's cell (one driver per scanner).
+cell_out=$(python3 "$root/launch_scripts/trial_cell.py" "$scenario" "$outdir" \
+  --background "$root/launch_scripts/cells/sim_background.yaml" --trial "$root/launch_scripts/cells/sim_trial.yaml")
+while IFS='=' read -r key value; do [[ $key == *_CONFIG ]] && common+=(--set "$key=$value"); done <<<"$cell_out"
+bg_cfg=(-c "$outdir/launch/background.yaml" "${common[@]}" --set "FRAMES=$frames")
+trial_launch=$outdir/launch/trial.yaml
 if [[ $rt == 1 ]]; then
   # The trial runner's launch file with each process's real-time priority.
   trial_launch=$outdir/sim_trial_rt.yaml
-  python3 - "$root/launch_scripts/cells/sim_trial.yaml" "$trial_launch" <<'EOF'
+  python3 - "$outdir/launch/trial.yaml" "$trial_launch" <<'EOF'
 import sys, yaml
 d = yaml.safe_load(open(sys.argv[1]))
-prio = {"logger": 40, "sim": 30, "bridge": 24, "monitor": 23, "tracker": 22, "driver_left": 21, "driver_right": 21}
+prio = {"logger": 40, "sim": 30, "bridge": 24, "monitor": 23, "tracker": 22}
 import os
 cpus = sorted(os.sched_getaffinity(0))
 path_cpu, side_cpu = cpus[0], cpus[-1]
 for p in d["processes"]:
-    p["rt_priority"] = prio[p["name"]]
+    p["rt_priority"] = prio.get(p["name"], 21)   # 21: the drivers
     p["cpus"] = side_cpu if p["name"] in ("logger", "bridge", "sim") else path_cpu
     if p["name"] == "sim":
         p["args"] = list(p.get("args", [])) + ["--send-spin-us", "200"]

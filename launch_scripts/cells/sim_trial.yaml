@@ -4,7 +4,10 @@
 # monitor (LCM subscribers only) before the sim, so that once the scenario's clock
 # runs only the drivers and the bridge remain to connect. The monitor fails closed
 # (STOP) until its inputs are healthy, so the robot cannot move before.
-# Variables: SCENARIO OUTDIR LCM_URL MODE TRACKER BIN
+# No scanner drivers here: run_trial.sh (launch_scripts/trial_cell.py) inserts one
+# `driver_<id>` per scanner of the scenario's cell right after `sim`, in a copy in
+# OUTDIR/launch/ (a `driver_<id>` already in the file is kept as it is).
+# Variables: SCENARIO OUTDIR LCM_URL MODE TRACKER BIN TRACKER_CONFIG MONITOR_CONFIG
 name: trial
 run_dir: ${OUTDIR}/processes/trial
 lcm_url: ${LCM_URL}
@@ -17,25 +20,17 @@ processes:
     args: [-o, "${OUTDIR}/trial.lcm"]
   - name: tracker
     command: tracker
-    args: [--config, config/tracker/nist.yaml, --cell, "${SCENARIO}", --impl, "${TRACKER}",
+    args: [--config, "${TRACKER_CONFIG}", --cell, "${SCENARIO}", --impl, "${TRACKER}",
            --background, "${OUTDIR}/background.yaml"]
     wait_for: [{health: ssm_logger, timeout_s: 10}]
   - name: monitor
     command: ssm_monitor
-    args: [--config, config/ssm_monitor/nist.yaml, --mode, "${MODE}"]
+    args: [--config, "${MONITOR_CONFIG}", --mode, "${MODE}"]
     wait_for: [{health: tracker, timeout_s: 10}]
   - name: sim
     command: ssm_sim
     args: [--scenario, "${SCENARIO}"]
     wait_for: [{health: ssm_monitor, timeout_s: 10}]
-  - name: driver_left
-    command: scanner_driver
-    args: [--id, left, --host, 127.0.0.1, --port, "2111", --key-file, config/keys/demo_cell.key]
-    wait_for: [{tcp: "127.0.0.1:2111", timeout_s: 10}]
-  - name: driver_right
-    command: scanner_driver
-    args: [--id, right, --host, 127.0.0.1, --port, "2112", --key-file, config/keys/demo_cell.key]
-    wait_for: [{tcp: "127.0.0.1:2112", timeout_s: 10}]
   - name: bridge
     command: robot_bridge
     robot: true

@@ -34,7 +34,10 @@ FAIL_FILES='processes/trial/*.log' FAIL_TAIL=5   # fail shows the end of each tr
 launch=("$SRC/launch_scripts/ssm_launch")
 scenario=$SRC/config/scenarios/test_fault_injection.yaml
 
-python3 - "$SRC/launch_scripts/cells/sim_trial.yaml" "$work/cell.yaml" <<'EOF'
+# The trial runner's launch files with the cell's drivers and its tracker config (launch_scripts/trial_cell.py).
+cell_out=$(python3 "$SRC/launch_scripts/trial_cell.py" "$scenario" "$work" \
+  --background "$SRC/launch_scripts/cells/sim_background.yaml" --trial "$SRC/launch_scripts/cells/sim_trial.yaml")
+python3 - "$work/launch/trial.yaml" "$work/cell.yaml" <<'EOF'
 import sys, yaml
 d = yaml.safe_load(open(sys.argv[1]))
 for p in d["processes"]:
@@ -46,7 +49,8 @@ yaml.safe_dump(d, open(sys.argv[2], "w"))
 EOF
 vars=(--set "SCENARIO=$scenario" --set "OUTDIR=$work" --set "LCM_URL=$LCM_DEFAULT_URL" --set "MODE=dynamic"
       --set "TRACKER=legs" --set "BIN=$BIN" --set "FRAMES=50")
-bg=("${launch[@]}" -c "$SRC/launch_scripts/cells/sim_background.yaml" "${vars[@]}")
+while IFS='=' read -r key value; do [[ $key == *_CONFIG ]] && vars+=(--set "$key=$value"); done <<<"$cell_out"
+bg=("${launch[@]}" -c "$work/launch/background.yaml" "${vars[@]}")
 L=("${launch[@]}" -c "$work/cell.yaml" "${vars[@]}")
 rogue_pid=
 cleanup_hook() {

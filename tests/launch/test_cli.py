@@ -11,7 +11,7 @@ from support import CELLS, SCRIPT, TempDirTest
 from ssmlaunch import cli
 
 TRIAL_VARS = ["--set", "SCENARIO=/s.yaml", "--set", "OUTDIR=/o", "--set", "LCM_URL=udpm://x", "--set", "MODE=dynamic",
-              "--set", "TRACKER=legs", "--set", "BIN=/b"]
+              "--set", "TRACKER=legs", "--set", "BIN=/b", "--set", "TRACKER_CONFIG=/t.yaml", "--set", "MONITOR_CONFIG=/m.yaml"]
 
 
 def run(*args, script=SCRIPT, cwd="/"):
@@ -25,8 +25,8 @@ class Command(TempDirTest):
         r = run("-c", os.path.join(CELLS, "sim_trial.yaml"), *TRIAL_VARS, "check", script=link, cwd=self.dir)
         self.assertEqual(r.returncode, 0, r.stderr)
         lines = r.stdout.splitlines()
-        self.assertEqual(lines[0], "cell trial: 1 hosts, 7 processes, run_dir /o/processes/trial")
-        self.assertEqual(lines[7], "  bridge           on local    robot_bridge --config config/robot_bridge/sim.yaml "
+        self.assertEqual(lines[0], "cell trial: 1 hosts, 5 processes, run_dir /o/processes/trial")
+        self.assertEqual(lines[5], "  bridge           on local    robot_bridge --config config/robot_bridge/sim.yaml "
                                    "--cell /s.yaml  [respawn never, robot, waits tcp=30002]")
 
     def test_check_shows_scheduling_and_waits(self):
@@ -42,7 +42,7 @@ class Command(TempDirTest):
                 (["-c", trial, "--set", "FOO", "check"], "ssm_launch: --set FOO: expected KEY=VALUE\n"),
                 (["-c", "/nonexistent.yaml", "status"], "ssm_launch: /nonexistent.yaml: No such file or directory\n"),
                 (["-c", trial, *TRIAL_VARS, "status", "nope"], f"ssm_launch: no process named nope in {trial} "
-                 "(have: logger, tracker, monitor, sim, driver_left, driver_right, bridge)\n"),
+                 "(have: logger, tracker, monitor, sim, bridge)\n"),
                 (["-c", trial, *TRIAL_VARS, "wait"], "ssm_launch: wait needs exactly one process name\n")):
             r = run(*args)
             self.assertEqual((r.returncode, r.stderr, r.stdout), (2, stderr, ""), args)

@@ -9,7 +9,8 @@ from ssmlaunch.config import ConfigError, load_config, proc_payload, select
 
 # Every variable the shipped cells use.
 VARS = {"SCENARIO": "/s/scenario.yaml", "OUTDIR": "/out", "LCM_URL": "udpm://239.255.76.67:7667?ttl=0",
-        "MODE": "static", "TRACKER": "pcl", "BIN": "/b/bin", "FRAMES": "50", "NS": "tns"}
+        "MODE": "static", "TRACKER": "pcl", "BIN": "/b/bin", "FRAMES": "50", "NS": "tns",
+        "TRACKER_CONFIG": "/out/launch/tracker.yaml", "MONITOR_CONFIG": "/m/monitor.yaml"}
 CHECKOUT = os.path.dirname(os.path.realpath(LAUNCH_SCRIPTS))
 
 
@@ -39,28 +40,27 @@ class SimTrial(unittest.TestCase):
 
     def test_processes_in_file_order(self):
         self.assertEqual([p["name"] for p in self.cfg["processes"]],
-                         ["logger", "tracker", "monitor", "sim", "driver_left", "driver_right", "bridge"])
+                         ["logger", "tracker", "monitor", "sim", "bridge"])   # the drivers: trial_cell.py
 
     def test_args_substituted(self):
         self.assertEqual(self.p["tracker"]["args"],
-                         ["--config", "config/tracker/nist.yaml", "--cell", "/s/scenario.yaml", "--impl", "pcl",
+                         ["--config", "/out/launch/tracker.yaml", "--cell", "/s/scenario.yaml", "--impl", "pcl",
                           "--background", "/out/background.yaml"])
-        self.assertEqual(self.p["monitor"]["args"], ["--config", "config/ssm_monitor/nist.yaml", "--mode", "static"])
+        self.assertEqual(self.p["monitor"]["args"], ["--config", "/m/monitor.yaml", "--mode", "static"])
         self.assertEqual(self.p["logger"]["args"], ["-o", "/out/trial.lcm"])
 
     def test_waits(self):
         self.assertEqual(self.p["logger"]["wait_for"], [])
         self.assertEqual(self.p["tracker"]["wait_for"], [{"kind": "health", "timeout_s": 10.0, "health": "ssm_logger"}])
-        self.assertEqual(self.p["driver_right"]["wait_for"],
-                         [{"kind": "tcp", "timeout_s": 10.0, "tcp_host": "127.0.0.1", "tcp_port": 2112}])
+        self.assertEqual(self.p["sim"]["wait_for"], [{"kind": "health", "timeout_s": 10.0, "health": "ssm_monitor"}])
         self.assertEqual(self.p["bridge"]["wait_for"][0]["tcp_port"], 30002)
 
     def test_defaults(self):
-        p = self.p["driver_left"]
+        p = self.p["sim"]
         self.assertEqual((p["host"], p["respawn"], p["respawn_delay_s"], p["max_respawns"], p["stop_signal"],
                           p["stop_timeout_s"], p["rt_priority"], p["cpus"], p["cwd"], p["env"]),
                          ("local", "never", 1.0, 10, "INT", 5.0, None, None, None, {}))
-        self.assertEqual(p["health_name"], "scanner_driver")   # the command's name
+        self.assertEqual(p["health_name"], "ssm_sim")   # the command's name
 
     def test_only_the_bridge_is_robot(self):
         self.assertEqual([p["name"] for p in self.cfg["processes"] if p["robot"]], ["bridge"])
@@ -72,7 +72,7 @@ class SimBackground(unittest.TestCase):
         p = by_name(cfg)
         self.assertEqual(cfg["name"], "background")
         self.assertEqual(cfg["run_dir"], "/out/processes/background")
-        self.assertEqual(list(p), ["sim", "driver_left", "driver_right", "tracker_bg"])
+        self.assertEqual(list(p), ["sim", "tracker_bg"])   # the drivers: trial_cell.py
         self.assertEqual(p["sim"]["args"], ["--scenario", "/s/scenario.yaml", "--empty"])
         self.assertEqual(p["tracker_bg"]["health_name"], "tracker")   # given, not the process name
         self.assertEqual(p["tracker_bg"]["args"][-4:], ["--record-background", "/out/background.yaml", "--frames", "50"])
@@ -143,7 +143,7 @@ class Variables(TempDirTest):
                                      "  run_dir: unknown variable ${OUTDIR} (give --set OUTDIR=...)",
                                      "  lcm_url: unknown variable ${LCM_URL} (give --set LCM_URL=...)",
                                      "  processes.logger.args: unknown variable ${OUTDIR} (give --set OUTDIR=...)"])
-        self.assertEqual(len(lines), 10)
+        self.assertEqual(len(lines), 12)
 
 
 class Defaults(TempDirTest):

@@ -33,10 +33,11 @@ class StopOrder(unittest.TestCase):
         self.assertEqual(names(stop_order(ps, whole_cell=False)), ["monitor", "bridge", "logger"])
 
     def test_shipped_trial_cell(self):
-        vars_ = {k: "/x" for k in ("SCENARIO", "OUTDIR", "LCM_URL", "MODE", "TRACKER", "BIN")}
+        vars_ = {k: "/x" for k in ("SCENARIO", "OUTDIR", "LCM_URL", "MODE", "TRACKER", "BIN", "TRACKER_CONFIG",
+                                            "MONITOR_CONFIG")}
         cfg = load_config(os.path.join(CELLS, "sim_trial.yaml"), vars_)
         self.assertEqual(names(stop_order(cfg["processes"], whole_cell=True)),
-                         ["bridge", "driver_right", "driver_left", "sim", "monitor", "tracker", "logger"])
+                         ["bridge", "sim", "monitor", "tracker", "logger"])
 
 
 class CmdStop(TempDirTest):
