@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <set>
+#include <stdexcept>
 
 #include "lcm_convert.hpp"
 
@@ -129,6 +131,8 @@ void DriverApp::service_io(short revents) {
 
 void DriverApp::publish_scan(const core::StampedScan& scan) {
   ssm::laser_scan_t msg = to_lcm(scan.scan, opt_.id, ScanStamp{scan.host_utime, scan.device_us});
+  if (opt_.range_min_m) msg.range_min_m = *opt_.range_min_m;
+  if (opt_.range_max_m) msg.range_max_m = *opt_.range_max_m;
   signer_.publish(lcm_, scan_channel_, msg, clock_.now_utime());
   ++published_;
 }
@@ -194,6 +198,34 @@ void DriverApp::update_health(core::TimeUs now_mono) {
 void DriverApp::stop() {
   if (session_.streaming() && conn_.send(session_.stop_request()).ok()) conn_.drain(100);
   conn_.close();
+}
+
+core::DeviceProfile find_device(const std::string& value, const std::vector<std::filesystem::path>& dirs) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (value.ends_with(".yaml")) {
+    if (!fs::is_regular_file(value, ec)) throw std::runtime_error("--device " + value + ": no such file");
+    return core::load_device_profile(value);
+  }
+  const bool bare = !value.empty() && value.find('/') == std::string::npos;
+  std::string looked;
+  std::set<std::string> known;
+  for (const auto& dir : dirs) {
+    if (bare && fs::is_regular_file(dir / (value + ".yaml"), ec)) return core::load_device_profile(dir / (value + ".yaml"));
+    looked += (looked.empty() ? "" : ", ") + dir.string();
+    for (auto& name : core::device_profile_names(dir)) known.insert(std::move(name));
+  }
+  std::string names;
+  for (const auto& n : known) names += (names.empty() ? "" : ", ") + n;
+  throw std::runtime_error("--device " + value + ": no such profile in " + (looked.empty() ? "(no directory)" : looked) +
+                           "; known: " + (names.empty() ? "none" : names) + " (or give a profile's .yaml path)");
+}
+
+std::vector<std::filesystem::path> default_device_dirs(const std::filesystem::path& executable) {
+  std::vector<std::filesystem::path> dirs{"config/devices"};
+  if (executable.has_parent_path())
+    dirs.push_back((executable.parent_path() / ".." / ".." / "config" / "devices").lexically_normal());
+  return dirs;
 }
 
 }  // namespace ssm::scanner_driver

@@ -15,13 +15,17 @@
 // and gaps, HEALTH period) is measured on the monotonic clock.
 #include <lcm/lcm-cpp.hpp>
 
+#include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "ssm/common/clock.hpp"
 #include "ssm/common/health.hpp"
 #include "ssm/common/signed_channel.hpp"
 #include "ssm/common/tcp.hpp"
 #include "ssm/core/base/log_rate_limit.hpp"
+#include "ssm/core/cell/device_profile.hpp"
 #include "ssm/core/devices/scanner_session.hpp"
 
 namespace ssm::scanner_driver {
@@ -34,6 +38,10 @@ struct DriverOptions {
   std::string channel;      // empty: SCAN_<id>
   std::string sender;       // empty: scanner_<id> (the name consumers accept on the channel)
   core::AuthKey key{};      // signs every scan (loaded from --key-file by main)
+  // From --device's profile: the scans' range limits instead of the
+  // protocol's defaults (the telegrams do not carry them).
+  std::optional<double> range_min_m;
+  std::optional<double> range_max_m;
   // Fixed by design, not on the command line; documented in README.md.
   double health_rate_hz = 5.0;
   int connect_timeout_ms = 500;
@@ -46,6 +54,16 @@ struct DriverOptions {
   std::string scan_channel() const { return channel.empty() ? "SCAN_" + id : channel; }
   std::string sender_name() const { return sender.empty() ? "scanner_" + id : sender; }
 };
+
+// --device: a profile name, looked up as NAME.yaml in `dirs` in order, or a
+// path ending in .yaml. Throws std::runtime_error saying where it looked and
+// which profiles it knows; config::ConfigError for a broken profile.
+core::DeviceProfile find_device(const std::string& value, const std::vector<std::filesystem::path>& dirs);
+
+// Where --device looks without --devices-dir: config/devices in the working
+// directory, then ../../config/devices from the executable's directory (the
+// source tree, for a binary in build-*/bin/).
+std::vector<std::filesystem::path> default_device_dirs(const std::filesystem::path& executable);
 
 class DriverApp {
  public:

@@ -3,12 +3,26 @@
 #include <lcm/lcm-cpp.hpp>
 #include <spdlog/spdlog.h>
 
+#include <cstdio>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "driver_app.hpp"
 #include "ssm/common/auth_config.hpp"
 #include "ssm/common/process.hpp"
 #include "ssm/common/process_memory.hpp"
+
+namespace {
+
+// This process's executable (/proc/self/exe; argv[0] where that is unreadable).
+std::filesystem::path executable(const char* argv0) {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::path(argv0) : p;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"scanner_driver: streams scans from one laser scanner (SICK CoLa-A or CoLa-B, Hokuyo SCIP 2.0) over TCP and publishes them as "
@@ -17,13 +31,23 @@ int main(int argc, char** argv) {
   ssm::scanner_driver::DriverOptions opts;
   app.add_option("--id", opts.id, "scanner id, exactly as in the cell config (e.g. left)")->required();
   app.add_option("--host", opts.host, "scanner host name or address")->required();
-  app.add_option("--port", opts.port, "scanner TCP port (SICK CoLa-A 2111, CoLa-B 2112, Hokuyo UST 10940)")
-      ->required()
-      ->check(CLI::Range(1, 65535));
+  auto* port_opt = app.add_option("--port", opts.port,
+                                  "scanner TCP port (SICK CoLa-A 2111, CoLa-B 2112, Hokuyo UST 10940); default: --device's")
+                       ->check(CLI::Range(1, 65535));
   std::string protocol = "cola-a";
-  app.add_option("--protocol", protocol, "scanner protocol: " + std::string(ssm::core::kScanProtocolNames.joined("|")))
-      ->check(CLI::IsMember(ssm::core::kScanProtocolNames.names()))
-      ->capture_default_str();
+  auto* protocol_opt =
+      app.add_option("--protocol", protocol,
+                     "scanner protocol: " + std::string(ssm::core::kScanProtocolNames.joined("|")) +
+                         " (default: --device's, else cola-a)")
+          ->check(CLI::IsMember(ssm::core::kScanProtocolNames.names()));
+  std::string device;
+  app.add_option("--device", device,
+                 "device profile: a name (NAME.yaml in --devices-dir, e.g. tim5xx) or a profile's .yaml path; gives "
+                 "protocol, port and the scans' range limits");
+  std::string devices_dir;
+  app.add_option("--devices-dir", devices_dir,
+                 "where --device NAME is looked up (default: config/devices, then ../../config/devices from the "
+                 "executable's directory)");
   app.add_option("--channel", opts.channel, "LCM channel for the scans (default SCAN_<ID>)");
   std::string key_file;
   app.add_option("--key-file", key_file,
@@ -35,6 +59,23 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   if (opts.id.empty()) {
     std::fprintf(stderr, "--id: must not be empty\n");
+    return 2;
+  }
+  if (!device.empty()) {
+    try {
+      const auto dirs = devices_dir.empty() ? ssm::scanner_driver::default_device_dirs(executable(argv[0]))
+                                            : std::vector<std::filesystem::path>{devices_dir};
+      const ssm::core::DeviceProfile d = ssm::scanner_driver::find_device(device, dirs);
+      if (protocol_opt->count() == 0) protocol = std::string(ssm::core::to_string(d.protocol));
+      if (port_opt->count() == 0) opts.port = d.port;
+      opts.range_min_m = d.range_min_m;
+      opts.range_max_m = d.range_max_m;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return 2;
+    }
+  } else if (port_opt->count() == 0) {
+    std::fprintf(stderr, "--port is required without --device\n");
     return 2;
   }
   opts.protocol = *ssm::core::kScanProtocolNames.parse(protocol);

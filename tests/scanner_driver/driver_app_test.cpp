@@ -242,6 +242,32 @@ TEST_F(DriverAppTest, SenderNameComesFromTheOptions) {
   EXPECT_EQ(rx_.scans[0].sender, "left_driver");
 }
 
+// A device profile's range limits replace the protocol's defaults (CoLa-A:
+// the SICK near limit 0.05 m) in every scan.
+TEST_F(DriverAppTest, ADevicesRangeLimitsAreTheScansLimits) {
+  for (const bool with_profile : {false, true}) {
+    SCOPED_TRACE(with_profile);
+    DriverOptions o = options();
+    if (with_profile) {
+      o.range_min_m = 0.5;   // config/devices/lms1xx.yaml
+      o.range_max_m = 20.0;
+    }
+    rx_.scans.clear();
+    DriverApp app(lcm_, clock_, o);
+    app.run_once();
+    scanner_.accept_and_read_request();
+    scanner_.send(telegram(0, 0, 1000));
+    pump(app, 3);
+    ASSERT_EQ(rx_.scans.size(), 1u);
+    EXPECT_DOUBLE_EQ(rx_.scans[0].range_min_m, with_profile ? 0.5 : 0.05);
+    if (with_profile) {
+      EXPECT_DOUBLE_EQ(rx_.scans[0].range_max_m, 20.0);
+    }
+    app.stop();
+    scanner_.drop_client();
+  }
+}
+
 // The connection's error (naming host:port and the errno text) reaches HEALTH;
 // the attempt is counted and retried after the initial backoff.
 TEST_F(DriverAppTest, ARefusedConnectionIsCountedAndNamedInHealth) {

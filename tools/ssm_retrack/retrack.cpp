@@ -36,7 +36,8 @@ core::Background background_from_log(const std::filesystem::path& file, const tr
   logger::LogStream log(file);
   core::BackgroundRecorder rec(cfg.cell);
   std::map<std::string, core::TimeUs> last;
-  std::vector<int> used(cfg.cell.scanners.size(), 0);
+  std::vector<int> used(cfg.cell.scanners.size(), 0), refused(cfg.cell.scanners.size(), 0);
+  std::vector<std::string> first_refusal(cfg.cell.scanners.size());  // why, for the error
   core::TimeUs start_us = 0, first_us = 0, last_us = 0;
   int skipped = 0;
   std::vector<int> scanner;   // by channel id
@@ -53,9 +54,14 @@ core::Background background_from_log(const std::filesystem::path& file, const tr
     }
     const auto& sc = cfg.cell.scanners[i];
     const core::Scan s = tracker::to_scan(m);
-    if (m.scanner_id != sc.id || !core::check_scan(s, sc, cfg.absurd_factor).ok ||
-        (last.count(sc.id) && s.stamp_us <= last[sc.id])) {
+    std::string why;
+    if (m.scanner_id != sc.id) why = "scanner_id '" + m.scanner_id + "'";
+    else if (const auto c = core::check_scan(s, sc, cfg.absurd_factor); !c.ok) why = c.reason;
+    else if (last.count(sc.id) && s.stamp_us <= last[sc.id]) why = "repeated or out-of-order stamp";
+    if (!why.empty()) {
       ++skipped;
+      ++refused[i];
+      if (first_refusal[i].empty()) first_refusal[i] = std::move(why);
       continue;
     }
     last[sc.id] = s.stamp_us;
@@ -68,6 +74,10 @@ core::Background background_from_log(const std::filesystem::path& file, const tr
     std::ostringstream o;
     o << "cannot record a background from the log: need " << frames << " good scans per scanner, got";
     for (const auto& s : cfg.cell.scanners) o << " " << s.id << "=" << rec.frames(s.id);
+    // The first refusal says what to fix (e.g. the cell's angles against the recording's).
+    for (std::size_t i = 0; i < cfg.cell.scanners.size(); ++i)
+      if (refused[i] > 0)
+        o << "; " << cfg.cell.scanners[i].id << ": " << refused[i] << " scans refused, the first: " << first_refusal[i];
     throw std::runtime_error(o.str());
   }
   std::ostringstream o;

@@ -142,6 +142,25 @@ TEST(Retrack, BackgroundFileMustMatchAndTooShortALogCannotGiveOne) {
   EXPECT_THROW(tools::run_retrack(o2), std::runtime_error);
 }
 
+// Scans the cell's geometry refuses: the error says how many and why (here
+// the left scanner's start angle), not only "got 0".
+TEST(Retrack, NoGoodScansSaysWhyTheScansWereRefused) {
+  const fs::path dir = scratch("refused");
+  write_log(dir / "in.lcm", test::nist_config());
+  auto o = options(dir, "legs", "x.lcm");
+  o.config.cell.scanners[0].start_rad = core::deg_to_rad(-130.0);  // the log's left scans start at -135
+  try {
+    tools::run_retrack(o);
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("need 10 good scans per scanner, got left=0 right=10; left: 100 scans refused, the first: "
+                        "scanner 'left': angles differ: start angle (beam 0) -135 deg, configured -130 deg"),
+              std::string::npos)
+        << what;
+  }
+}
+
 TEST(Retrack, SavedBackgroundFromTheLogGivesTheSameTracksAsAFile) {
   const fs::path dir = scratch("save");
   const auto cfg = test::nist_config();
