@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "ssm/core/cell/scan_points.hpp"
+#include "ssm/core/devices/scanner_emulator.hpp"
+#include "ssm/core/devices/scanner_link.hpp"
 #include "cell/tracker_test_cell.hpp"
 
 using namespace ssm::core;
@@ -104,4 +106,40 @@ TEST(ScanPoints, BeamsLandInTheRobotFrame) {
   EXPECT_NEAR(p.y_m, 0.0, 1e-9);
   EXPECT_EQ(right.beam_towards({0.0, 0.0}), mid);
   EXPECT_EQ(right.beam_towards({3.0, 0.0}), -1);   // behind it: outside the 270 deg FOV
+}
+
+namespace {
+// One scan of `s` through the simulator's CoLa-A emulation and the driver's
+// link, as core::Scan: what the tracker checks against the cell.
+Scan through_cola_a(const ScannerConfig& s) {
+  const EmulatedGeometry g{s.angle_min_rad(), s.resolution_rad, s.beam_count(), s.rate_hz, s.range_min_m,
+                           s.range_max_m, 1};
+  auto device = make_scanner_emulator(ScanProtocol::kColaA, g);
+  auto link = make_scanner_link(ScanProtocol::kColaA);
+  for (const auto& request : link->start()) link->feed(device->on_bytes(request));
+  EmulatedScan e;
+  e.ranges_m.assign(s.beam_count(), 2.0);
+  e.intensities.assign(s.beam_count(), 100.0f);
+  link->feed(device->scan_bytes(e));
+  while (auto ev = link->next())
+    if (const auto* d = std::get_if<DeviceScan>(&*ev)) return {s.id, 1, d->angle_min_rad, d->angle_increment_rad, d->ranges_m};
+  ADD_FAILURE() << "no scan";
+  return {};
+}
+}  // namespace
+
+// A cropped LMS1xx (-30 .. +100 deg at 0.25 deg: whole CoLa steps of
+// 1/10000 deg) in the simulator reaches the tracker's check intact.
+TEST(ScanCheck, AnAsymmetricRangeSurvivesTheSimulatorAndTheDriverLink) {
+  ssm::config::Errors errors;
+  const YAML::Node root = YAML::Load(
+      "scanners:\n  - {id: lms, x: 0, y: 0, yaw_deg: 0, start_deg: -30, end_deg: 100, resolution_deg: 0.25,"
+      " rate_hz: 25, range_max_m: 20, noise_m: 0, port: 2111}\n");
+  const ScannerConfig s = read_cell(ssm::config::Reader(root, "cell", errors)).scanners.at(0);
+  ASSERT_TRUE(errors.empty()) << errors.to_string();
+  const Scan scan = through_cola_a(s);
+  ASSERT_EQ(scan.ranges_m.size(), 521u);  // 130 / 0.25 + 1
+  EXPECT_NEAR(scan.angle_min_rad, deg_to_rad(-30.0), 1e-9);
+  const ScanCheck c = check_scan(scan, s);
+  EXPECT_TRUE(c.ok) << c.reason;
 }
