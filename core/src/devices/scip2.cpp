@@ -155,6 +155,12 @@ std::optional<Block> Framer::next() {
         break;
       }
       case State::kBlock: {
+        if (line.empty() && lines_ == 1) {  // an "echo" without status: junk
+          c_.garbage_bytes += next_pos - block_start_;
+          state_ = State::kIdle;
+          pos_ = consumed_ = next_pos;
+          break;
+        }
         if (line.empty()) {
           const std::string_view text(buf_.data() + block_start_, pos_ - 1 - block_start_);
           state_ = State::kIdle;

@@ -106,12 +106,15 @@ class Scip2Emulator final : public ScannerEmulator {
       laser_on_ = streaming_ = false;
       return scip2::format_reply(cmd, "00");
     }
+    // TM0 enters the time-adjust mode, TM2 leaves it (02/03: already in/out), TM1 reads the clock in it (04: not in it).
     if (cmd == "TM0" || cmd == "TM2") {
-      time_mode_ = cmd == "TM0";
-      return scip2::format_reply(cmd, "00");
+      const bool enter = cmd == "TM0";
+      const bool already = time_mode_ == enter;
+      time_mode_ = enter;
+      return scip2::format_reply(cmd, already ? (enter ? "02" : "03") : "00");
     }
     if (cmd == "TM1") {
-      if (!time_mode_) return refuse(cmd, "01");  // not in time-adjust mode
+      if (!time_mode_) return refuse(cmd, "04");
       std::string t;
       scip2::encode_chars(static_cast<std::uint32_t>(last_device_ms_ % (std::uint64_t{1} << 24)), 4, t);
       return scip2::format_reply(cmd, "00", {scip2::with_checksum(t)});

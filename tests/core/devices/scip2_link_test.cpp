@@ -92,10 +92,13 @@ TEST(Scip2Emulator, DescribesAUst10lxFromTheGeometry) {
 
 TEST(Scip2Emulator, TimeSyncAnswersTheDeviceClock) {
   auto dev = make_scip2_emulator(ust10lx());
-  EXPECT_EQ(dev->on_bytes("TM1\n"), "TM1\n01Q\n\n");  // not in time-adjust mode
+  EXPECT_EQ(dev->on_bytes("TM1\n"), "TM1\n04T\n\n");  // not in time-adjust mode: '0' + '4' = 100 -> 36 -> 'T'
+  EXPECT_EQ(dev->on_bytes("TM2\n"), "TM2\n03S\n\n");  // already out: 99 -> 35 -> 'S'
+  EXPECT_EQ(dev->bad_requests(), 1u);
   dev->scan_bytes(scan_at(5'000'000));                // device time 5018.75 ms at its transmission
   EXPECT_EQ(dev->on_bytes("TM0\nTM1\nTM2\n"),
             "TM0\n00P\n\nTM1\n00P\n" + scip2::with_checksum("01>J") + "\n\nTM2\n00P\n\n");
+  EXPECT_EQ(dev->on_bytes("TM0\nTM0\n"), "TM0\n00P\n\nTM0\n02R\n\n");  // already in
   EXPECT_EQ(scip2::decode_chars("01>J"), 5018u);  // 1 << 12 | 14 << 6 | 26 = 4096 + 896 + 26
 }
 

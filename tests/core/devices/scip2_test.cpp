@@ -124,10 +124,16 @@ TEST(Scip2Framer, AnEchoWithoutStatusLineWasGarbage) {
   // "QT" then a line that is no status: the QT was junk, the next line starts a block.
   Framer f;
   f.feed("QTfoo\nVV\n00P\n\n");
-  const auto blocks = all_blocks(f);
+  auto blocks = all_blocks(f);
   ASSERT_EQ(blocks.size(), 1u);
   EXPECT_EQ(blocks[0].text, "VV\n00P");
   EXPECT_EQ(f.counters().garbage_bytes, 6u);
+  // An "echo" and at once the empty line: junk too (all 8 bytes), not a malformed block.
+  f.feed("xxPPxx\n\nQT\n00P\n\n");
+  blocks = all_blocks(f);
+  ASSERT_EQ(blocks.size(), 1u);
+  EXPECT_EQ(blocks[0].text, "QT\n00P");
+  EXPECT_EQ(f.counters().garbage_bytes, 6u + 8u);
 }
 
 TEST(Scip2Framer, OverlongLinesAndEndlessBlocksAreBoundedAndDropped) {
