@@ -49,16 +49,18 @@ ScannerConfig read_scanner_keys(const config::Reader& r) {
   return s;
 }
 
-// The profile's keys under the entry's: the entry overrides, and an entry's
-// fov_deg replaces the profile's start/end (and start/end its fov_deg).
-YAML::Node merge_profile(const YAML::Node& profile, const config::Reader& entry) {
-  const bool own_fov = entry.has("fov_deg"), own_ends = entry.has("start_deg") || entry.has("end_deg");
+// The profile's keys under the entry's: the entry overrides. The profile's
+// range counts as start/end (whichever form its file uses), so an entry may
+// crop one end, or replace both with its own fov_deg.
+YAML::Node merge_profile(const YAML::Node& profile, const DeviceProfile& d, const config::Reader& entry) {
+  const bool own_fov = entry.has("fov_deg");
   YAML::Node merged(YAML::NodeType::Map);
   for (const auto& kv : profile) {
     const std::string k = kv.first.as<std::string>("");
-    if (entry.has(k) || (own_fov && (k == "start_deg" || k == "end_deg")) || (own_ends && k == "fov_deg")) continue;
-    merged[k] = kv.second;
+    if (k != "fov_deg" && k != "start_deg" && k != "end_deg" && !entry.has(k)) merged[k] = kv.second;
   }
+  if (!own_fov && !entry.has("start_deg")) merged["start_deg"] = d.start_deg;
+  if (!own_fov && !entry.has("end_deg")) merged["end_deg"] = d.end_deg;
   for (const auto& kv : entry.node())
     if (kv.first.as<std::string>("") != "device") merged[kv.first] = kv.second;
   return merged;
@@ -81,9 +83,9 @@ ScannerConfig read_scanner(const config::Reader& r, const std::filesystem::path&
   if (!root) return {};
   const YAML::Node& top = *root;
   const config::Reader profile(top["device"], path->string() + ": device", errors);
-  read_device_profile(profile, path->stem().string());  // its problems, by the profile's own keys
+  const DeviceProfile d = read_device_profile(profile, path->stem().string());  // problems by the profile's keys
   if (errors.size() > before) return {};
-  return read_scanner_keys(config::Reader(merge_profile(profile.node(), r), r.path(), errors));
+  return read_scanner_keys(config::Reader(merge_profile(profile.node(), d, r), r.path(), errors));
 }
 
 Polygon bounding_square(const std::vector<ScannerConfig>& scanners) {

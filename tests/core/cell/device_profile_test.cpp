@@ -144,6 +144,14 @@ TEST(DeviceProfile, ACellEntryTakesTheProfileAndOverridesItsKeys) {
   ASSERT_TRUE(fov.errors.empty()) << fov.errors;
   EXPECT_EQ(fov.cell.scanners[0].beam_count(), 271);
   EXPECT_NEAR(fov.cell.scanners[0].angle_min_rad(), deg_to_rad(-45.0), 1e-12);
+
+  // A profile's fov_deg is its start/end: the entry may crop one end of it.
+  t.write("devices/sym.yaml", "device: {protocol: cola-a, port: 2111, fov_deg: 180, resolution_deg: 0.5, rate_hz: 10,"
+                              " range_min_m: 0.1, range_max_m: 8, noise_m: 0.01}\n");
+  const Read end = read_entry("{id: a, x: 1, y: 0, yaw_deg: 0, device: sym, end_deg: 45}", cell_file);
+  ASSERT_TRUE(end.errors.empty()) << end.errors;
+  EXPECT_EQ(end.cell.scanners[0].beam_count(), 271);  // -90 .. 45 deg at 0.5 deg
+  EXPECT_NEAR(end.cell.scanners[0].angle_min_rad(), deg_to_rad(-90.0), 1e-12);
 }
 
 TEST(DeviceProfile, TheRepositoryCellsFindConfigDevices) {
