@@ -1,7 +1,8 @@
 # SICK LMS1xx (LMS111-10100, outdoor): SICK product datasheet LMS111-10100.
 # 270 deg field of view; 0.25 deg at 25 Hz or 0.5 deg at 50 Hz: this profile
 # is the 0.25 deg / 25 Hz mode (1081 beams). Operating range 0.5 .. 20 m;
-# statistical error 12 mm (1 sigma). Speaks CoLa-A on 2111 and CoLa-B on 2112
+# statistical error 12 mm typical (SICK support knowledge base, "Measurement
+# Errors LMSxxx"). Speaks CoLa-A on 2111 and CoLa-B on 2112
 # (SOPAS ET sets the Ethernet address); this profile uses CoLa-A.
 device:
   protocol: cola-a
