@@ -55,6 +55,8 @@ TEST(Scip2Checksum, HandComputedValues) {
   EXPECT_EQ(checksum("99"), 'b');
   // "AMIN:0": 65 + 77 + 73 + 78 + 58 + 48 = 399; & 63 = 15; + 48 = '?' (with the ';' it would be ':').
   EXPECT_EQ(parameter_line("AMIN", "0"), "AMIN:0;?");
+  // The specification's parameter-line example: "PROT:SCIP 2.0" = 862; & 63 = 30; + 48 = 'N'.
+  EXPECT_EQ(parameter_line("PROT", "SCIP 2.0"), "PROT:SCIP 2.0;N");
 }
 
 TEST(Scip2Command, FormatsAndParsesMdMe) {
