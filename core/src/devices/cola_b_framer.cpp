@@ -47,6 +47,13 @@ void Framer::scan() {
     garbage_bytes_ += at;
     head += at;
     const std::string_view f = std::string_view(buf_).substr(head);
+    // A legal length's first byte is 0 (kMaxPayloadBytes < 2^24): a fifth
+    // 0x02 means the marker starts one byte later (a stray 0x02 before it).
+    if (f.size() > kMarker.size() && f[kMarker.size()] == kMarker[0]) {
+      ++garbage_bytes_;
+      ++head;
+      continue;
+    }
     if (f.size() < kHeaderBytes) break;  // wait for the length
     const std::uint32_t len = be32(f.substr(4));
     // A bad header drops one marker byte only: the real marker may start

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <numbers>
 #include <random>
 
@@ -149,6 +150,53 @@ void expect_error(std::string_view body, std::string_view containing) {
   const Parsed p = parse_telegram(body);
   ASSERT_TRUE(std::holds_alternative<ParseError>(p)) << body;
   EXPECT_NE(std::get<ParseError>(p).what.find(containing), std::string::npos) << std::get<ParseError>(p).what;
+}
+
+// A real LMS111 telegram whose device name is the factory default
+// "not defined" (tests/data/devices/sick/lms111_cola_a_not_defined.txt says
+// where it comes from): the name is read by its length, 11 bytes with a space.
+std::string lms111_not_defined() {
+  std::ifstream in(std::string(SSM_SOURCE_DIR) + "/tests/data/devices/sick/lms111_cola_a_not_defined.txt");
+  EXPECT_TRUE(in.good());
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#') return line;
+  return {};
+}
+
+TEST(ColaA, RealLms111WithTheFactoryDefaultNameParses) {
+  const std::string body = lms111_not_defined();
+  ASSERT_NE(body.find(" 0 0 1 B not defined 0 1 7B2 "), std::string::npos);
+  const ScanTelegram t = parse_ok(body);
+  EXPECT_EQ(t.device_name.value_or(""), "not defined");
+  EXPECT_FALSE(t.comment.has_value());
+  ASSERT_TRUE(t.time.has_value());  // the block after the name is read from the right token
+  EXPECT_EQ(t.time->year, 1970u);
+  EXPECT_EQ(t.time->microsecond, 889000u);
+  EXPECT_EQ(t.serial, 0x114097Au);
+  const DecodedScan s = decode_ok(t);
+  ASSERT_EQ(s.ranges_m.size(), 541u);
+  EXPECT_FLOAT_EQ(s.ranges_m[0], 0.093f);
+  EXPECT_FLOAT_EQ(s.ranges_m[540], 0.077f);
+}
+
+TEST(ColaA, CountedStringsAreByteExact) {
+  // Name "a  b" (two spaces) and a comment with spaces round-trip.
+  ScanTelegram t = parse_ok(kNegative);
+  t.device_name = "a  b";
+  t.comment = "x y z";
+  const std::string wire = format_telegram(t);
+  const ScanTelegram back = parse_ok(std::string_view(wire).substr(1, wire.size() - 2));
+  EXPECT_EQ(back.device_name.value_or(""), "a  b");
+  EXPECT_EQ(back.comment.value_or(""), "x y z");
+  // A length that does not match the name is an error, not a shifted parse.
+  const std::string body = lms111_not_defined();
+  expect_error(with_replaced(body, "1 B not defined", "1 A not defined"), "name: length 10 ends inside a token");
+  // Length 3 ends at a space: "not" is a name, then "defined" is no flag.
+  expect_error(with_replaced(body, "1 B not defined", "1 3 not defined"), "comment flag: not a hex number: 'defined'");
+  expect_error(body.substr(0, body.find("not defined") + 4), "truncated: name has length 11 but only 4 bytes left");
+  expect_error(with_replaced(body, "1 B not defined", "1 101 not defined"), "name length 257 exceeds limit");
+  // Length 0: no name, the next token is the comment flag.
+  EXPECT_EQ(parse_ok(with_replaced(body, "1 B not defined", "1 0")).device_name.value_or("?"), "");
 }
 
 TEST(ColaA, RejectsTruncatedTelegrams) {

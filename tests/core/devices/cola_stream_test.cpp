@@ -113,6 +113,21 @@ TEST(ColaStream, RandomBytesNeverCrashAndNeverYieldScans) {
   EXPECT_EQ(count_scans(drain(s)), 1);
 }
 
+TEST(ColaStream, ExtraEchoesAreCountedPerScan) {
+  // DIST1 and DIST2 (a two-echo device): the first echo is used, the second counted.
+  const std::string two = std::string(1, kStx) +
+                          "sSN LMDscandata 1 1 1 0 0 5 5 3E8 7D0 0 0 0 0 0 9C4 168 0 2 "
+                          "DIST1 3F800000 00000000 FFF92230 9C4 2 3E8 7D0 "
+                          "DIST2 3F800000 00000000 FFF92230 9C4 2 5DC BB8 0 0 0 0 0 0" + std::string(1, kEtx);
+  ScanStream s;
+  s.feed(two + two);
+  const auto evs = drain(s);
+  ASSERT_EQ(count_scans(evs), 2);
+  EXPECT_FLOAT_EQ(std::get<DecodedScan>(evs[0]).ranges_m[1], 2.0f);
+  EXPECT_EQ(std::get<DecodedScan>(evs[0]).extra_echoes, 1u);
+  EXPECT_EQ(s.counters().extra_echoes, 2u);
+}
+
 TEST(ColaStream, ZeroScanFrequencyIsMalformed) {
   std::string t = kScan;
   t.replace(t.find("9C4 168"), 7, "0 168");
