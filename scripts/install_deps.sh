@@ -5,7 +5,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config ccache
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev default-jdk-headless
   libeigen3-dev libpcl-dev libopencv-dev libyaml-cpp-dev libcli11-dev libspdlog-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libsodium-dev libssl-dev nlohmann-json3-dev libjchart2d-java python3 python3-yaml
+  libgtest-dev libgmock-dev libbenchmark-dev libsodium-dev libssl-dev nlohmann-json3-dev libjchart2d-java python3 python3-yaml libbz2-dev
   iproute2 util-linux procps faketime
 )
 missing=()

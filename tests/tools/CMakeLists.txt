@@ -60,3 +60,13 @@ if(TARGET ssm_retrack_lib AND TARGET track_compare_lib)
 endif()
 
 add_subdirectory(ssm_calc)
+
+# ssm_import: its own binary (a bag built in the test; runs the tool for the exit status).
+if(TARGET ssm_import_lib)
+  file(GLOB import_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ssm_import/*_test.cpp)
+  add_executable(import_tests ${import_test_sources})
+  target_link_libraries(import_tests PRIVATE ssm_import_lib ssm_test_util ssm_warnings GTest::gtest_main)
+  target_compile_definitions(import_tests PRIVATE SSM_IMPORT_BIN="$<TARGET_FILE:ssm_import>")
+  add_dependencies(import_tests ssm_import)
+  gtest_discover_tests(import_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,446 @@
+#include "import.hpp"
+
+#include <fcntl.h>
+#include <stdio.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <set>
+#include <sstream>
+
+#include "ssm/common/signed_channel.hpp"
+#include "ssm/ground_truth_t.hpp"
+#include "ssm/logger/log_writer.hpp"
+
+namespace ssm::tools::rosbag {
+namespace {
+
+constexpr double kMovingPathM = 0.05;        // odometry travel above which the base counts as moving
+constexpr double kMovingHeadingRad = 0.05;
+constexpr double kStampOffsetWarnS = 1.0;    // header stamps this far from the record times: another clock
+
+std::string strip_slash(std::string s) { return s.rfind('/', 0) == 0 ? s.substr(1) : s; }
+
+std::string last_path_element(const std::string& topic) {
+  const auto p = topic.find_last_of('/');
+  return p == std::string::npos ? topic : topic.substr(p + 1);
+}
+
+// Removes the temporary outputs unless committed.
+struct TempFiles {
+  std::vector<std::filesystem::path> paths;
+  bool committed = false;
+  ~TempFiles() {
+    if (committed) return;
+    std::error_code ec;
+    for (const auto& p : paths) std::filesystem::remove(p, ec);
+  }
+};
+
+std::filesystem::path temp_next_to(const std::filesystem::path& out) {
+  auto name = "." + out.filename().string() + ".part" + std::to_string(::getpid());
+  return out.parent_path() / name;
+}
+
+// Never overwrites: the rename fails when the output appeared meanwhile.
+void rename_no_replace(const std::filesystem::path& from, const std::filesystem::path& to) {
+  if (::renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_NOREPLACE) != 0)
+    throw std::runtime_error(to.string() + ": cannot create: " + std::strerror(errno));
+}
+
+struct OdomSample {
+  std::int64_t utime;
+  double x, y, yaw;
+};
+
+double wrap_pi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+// Linear between the samples around t (heading the short way); nullopt outside them.
+std::optional<OdomSample> pose_at(const std::vector<OdomSample>& odom, std::int64_t t) {
+  const auto it = std::lower_bound(odom.begin(), odom.end(), t,
+                                   [](const OdomSample& s, std::int64_t v) { return s.utime < v; });
+  if (it == odom.end()) return std::nullopt;
+  if (it->utime == t) return *it;
+  if (it == odom.begin()) return std::nullopt;
+  const auto& a = *(it - 1);
+  const auto& b = *it;
+  const double f = double(t - a.utime) / double(b.utime - a.utime);
+  return OdomSample{t, a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), wrap_pi(a.yaw + f * wrap_pi(b.yaw - a.yaw))};
+}
+
+struct ScanOut {
+  ScannerSummary summary;
+  std::int64_t seq = 0;
+  std::optional<common::MessageSigner> signer;
+};
+
+class Importer {
+ public:
+  explicit Importer(const ImportOptions& o, logger::LogWriter& w, ImportSummary& s) : opt_(o), out_(w), sum_(s) {
+    if (!o.truth_csv.empty()) {
+      csv_ = load_truth_csv(o.truth_csv);
+      sum_.truth_source = o.truth_csv.string();
+    }
+  }
+
+  void on_connection(const Connection& c) {
+    if (c.type == kLaserScanType) add_scan_topic(c);
+    if ((c.type == kPersonType || c.type == kPersonArrayType) && opt_.truth_csv.empty() &&
+        (opt_.truth_topic.empty() || opt_.truth_topic == c.topic))
+      truth_conns_.insert(c.id), truth_topics_.insert(c.topic);
+    if (c.type == kOdometryType && (opt_.odom_topic.empty() || opt_.odom_topic == c.topic)) {
+      if (c.md5sum != kOdometryMd5) throw std::runtime_error(c.topic + ": nav_msgs/Odometry with another md5sum");
+      odom_topics_.insert(c.topic);
+      if (odom_topics_.size() > 1 && opt_.odom_topic.empty())
+        throw std::runtime_error("several nav_msgs/Odometry topics (" + *odom_topics_.begin() + ", " + c.topic +
+                                 "): choose one with --odom-topic");
+      odom_conns_.insert(c.id);
+    }
+    all_topics_[c.topic] = c.type;
+  }
+
+  void on_message(const BagMessage& m) {
+    const auto rec_us = static_cast<std::int64_t>(m.record_time_ns / 1000);
+    if (pending_truth_ && rec_us > pending_truth_->utime_event) flush_truth();
+    flush_csv(rec_us);
+    try {
+      if (const auto it = scan_of_conn_.find(m.connection->id); it != scan_of_conn_.end())
+        write_scan(scans_[it->second], decode_laser_scan(m.data), rec_us);
+      else if (truth_conns_.contains(m.connection->id))
+        add_truth(*m.connection, m.data, rec_us);
+      else if (odom_conns_.contains(m.connection->id))
+        add_odom(decode_odometry(m.data), rec_us);
+    } catch (const RosDecodeError& e) {
+      if (sum_.decode_errors++ == 0)
+        sum_.first_decode_error = m.connection->topic + " (chunk at byte " + std::to_string(m.chunk_offset) + "): " +
+                                  e.what();
+    }
+  }
+
+  void finish() {
+    if (pending_truth_) flush_truth();
+    flush_csv(INT64_MAX);
+    for (const auto& t : opt_.topics)
+      if (!all_topics_.contains(t))
+        throw std::runtime_error("--topic " + t + " is not in the bag (its topics: " + topic_list() + ")");
+      else if (all_topics_[t] != kLaserScanType)
+        throw std::runtime_error("--topic " + t + " is a " + all_topics_[t] + ", not a sensor_msgs/LaserScan");
+    if (scans_.empty()) throw std::runtime_error("no sensor_msgs/LaserScan topic in the bag (its topics: " + topic_list() + ")");
+    if (!opt_.ids.empty() && opt_.ids.size() != scans_.size())
+      throw std::runtime_error(std::to_string(opt_.ids.size()) + " --id for " + std::to_string(scans_.size()) +
+                               " LaserScan topics");
+    if (!opt_.truth_topic.empty() && truth_topics_.empty())
+      throw std::runtime_error("--truth-topic " + opt_.truth_topic + " is not a leg_tracker Person/PersonArray topic of the bag");
+    if (!opt_.odom_topic.empty() && odom_topics_.empty())
+      throw std::runtime_error("--odom-topic " + opt_.odom_topic + " is not a nav_msgs/Odometry topic of the bag");
+    if (opt_.truth_csv.empty())
+      for (const auto& t : truth_topics_) sum_.truth_source += (sum_.truth_source.empty() ? "" : ", ") + t;
+    sum_.people = static_cast<std::int64_t>(people_.size());
+    for (auto& s : scans_) sum_.scanners.push_back(s.summary);
+    if (!offsets_us_.empty()) {
+      std::nth_element(offsets_us_.begin(), offsets_us_.begin() + offsets_us_.size() / 2, offsets_us_.end());
+      sum_.median_stamp_offset_s = double(offsets_us_[offsets_us_.size() / 2]) * 1e-6;
+      if (!opt_.record_stamps && std::abs(sum_.median_stamp_offset_s) > kStampOffsetWarnS)
+        sum_.warnings.push_back("the scans' header stamps are " + std::to_string(sum_.median_stamp_offset_s) +
+                                " s from their record times (another clock): annotations without a header carry "
+                                "record times, use --record-stamps to compare them with tracks");
+    }
+    if (!odom_topics_.empty()) sum_.odom_topic = *odom_topics_.begin();
+    sum_.odom_frame = frame_;
+    if (!odom_.empty()) sum_.odom_heading_change_rad = heading_change_;
+    if (sum_.odom_path_m > kMovingPathM || std::abs(heading_change_) > kMovingHeadingRad)
+      sum_.warnings.push_back("the base moves (odometry: " + std::to_string(sum_.odom_path_m) + " m, heading change " +
+                              std::to_string(heading_change_ * 180 / std::numbers::pi) +
+                              " deg): scans stay in the scanner's frame, so tracks are in the moving scanner's frame"
+                              " (each scan's base pose: --poses-csv)");
+  }
+
+  // utime, scanner id, x, y, yaw of the base in the odometry frame at each scan.
+  void write_poses(std::ostream& os) {
+    os << "# utime_us,scanner_id,x_m,y_m,yaw_rad (base pose in frame " << frame_ << ", from " << sum_.odom_topic << ")\n";
+    os.precision(17);
+    for (const auto& [t, idx] : scan_times_) {
+      const auto p = pose_at(odom_, t);
+      if (!p) {
+        ++sum_.poses_outside_odometry;
+        continue;
+      }
+      os << t << ',' << scans_[idx].summary.id << ',' << p->x << ',' << p->y << ',' << p->yaw << '\n';
+      ++sum_.poses_written;
+    }
+  }
+
+ private:
+  struct PendingTruth {
+    std::int64_t utime_event = 0;
+    ground_truth_t msg;
+  };
+
+  void add_scan_topic(const Connection& c) {
+    std::size_t order = 0;
+    if (!opt_.topics.empty()) {
+      const auto it = std::find(opt_.topics.begin(), opt_.topics.end(), c.topic);
+      if (it == opt_.topics.end()) return;
+      order = static_cast<std::size_t>(it - opt_.topics.begin());
+    }
+    if (c.md5sum != kLaserScanMd5) throw std::runtime_error(c.topic + ": sensor_msgs/LaserScan with another md5sum");
+    const auto same = std::find_if(scans_.begin(), scans_.end(), [&](const ScanOut& s) { return s.summary.topic == c.topic; });
+    if (same != scans_.end()) {
+      scan_of_conn_[c.id] = static_cast<std::size_t>(same - scans_.begin());
+      return;
+    }
+    if (opt_.topics.empty()) order = scans_.size();
+    ScanOut s;
+    s.summary.topic = c.topic;
+    s.summary.id = order < opt_.ids.size() ? opt_.ids[order] : last_path_element(c.topic);
+    s.summary.channel = opt_.scan_prefix + s.summary.id;
+    for (const auto& o : scans_)
+      if (o.summary.id == s.summary.id)
+        throw std::runtime_error("topics " + o.summary.topic + " and " + c.topic + " both map to scanner id " +
+                                 s.summary.id + ": give --id");
+    if (opt_.key) s.signer.emplace("scanner_" + s.summary.id, *opt_.key, 0);
+    scan_of_conn_[c.id] = scans_.size();
+    scans_.push_back(std::move(s));
+  }
+
+  void write_scan(ScanOut& so, const RosLaserScan& ros, std::int64_t rec_us) {
+    auto& s = so.summary;
+    const std::int64_t utime = opt_.record_stamps ? rec_us : ros.header.stamp_us();
+    offsets_us_.push_back(ros.header.stamp_us() - rec_us);
+    if (s.scans == 0) {
+      s.first_us = utime;
+      s.frame_id = ros.header.frame_id;
+      s.angle_min_rad = ros.angle_min;
+      s.angle_increment_rad = ros.angle_increment;
+      s.beams_min = s.beams_max = static_cast<std::int64_t>(ros.ranges.size());
+    }
+    const auto n = static_cast<std::int64_t>(ros.ranges.size());
+    s.beams_min = std::min(s.beams_min, n);
+    s.beams_max = std::max(s.beams_max, n);
+    s.angle_max_rad = ros.angle_min + double(ros.angle_increment) * double(std::max<std::int64_t>(n - 1, 0));
+    s.range_max_m = ros.range_max;
+    s.last_us = utime;
+    ++s.scans;
+    // No device clock in a bag: the stamp since the topic's first scan stands for it.
+    auto msg = to_lcm_scan(ros, s.id, utime, utime - s.first_us, &s.zeroed_ranges);
+    if (so.signer) {
+      so.signer->sign(msg, utime);
+      out_.write(s.channel, rec_us, so.signer->bytes().data(), so.signer->bytes().size());
+    } else {
+      msg.sender = "scanner_" + s.id;
+      msg.sender_seq = ++so.seq;
+      msg.sent_utime = utime;
+      out_.write_message(s.channel, rec_us, msg);
+    }
+    ++sum_.events;
+    if (!opt_.poses_csv.empty()) scan_times_.emplace_back(utime, static_cast<std::size_t>(&so - scans_.data()));
+  }
+
+  static ground_truth_human_t human(std::int32_t id, double x, double y) {
+    ground_truth_human_t h{};
+    h.id = id;
+    h.x_m = x;
+    h.y_m = y;
+    return h;   // no velocities in the annotations: 0
+  }
+
+  static ground_truth_t empty_truth(std::int64_t utime) {
+    ground_truth_t g{};
+    g.utime = utime;
+    g.contact_human_id = -1;   // no robot: no TCP, no contact
+    g.min_distance_m = -1;
+    return g;
+  }
+
+  void add_human(ground_truth_t& g, const ground_truth_human_t& h) {
+    g.humans.push_back(h);
+    g.nhumans = static_cast<std::int32_t>(g.humans.size());
+    people_.insert(h.id);
+    ++sum_.truth_samples;
+  }
+
+  void add_truth(const Connection& c, std::span<const std::uint8_t> data, std::int64_t rec_us) {
+    if (c.type == kPersonArrayType) {
+      const auto a = decode_person_array(data);
+      if (pending_truth_) flush_truth();
+      pending_truth_ = PendingTruth{rec_us, empty_truth(opt_.record_stamps ? rec_us : a.header.stamp_us())};
+      for (const auto& p : a.people) add_human(pending_truth_->msg, human(static_cast<std::int32_t>(p.id), p.pose.x, p.pose.y));
+      flush_truth();
+      return;
+    }
+    // A Person has no header: the people recorded at one time are one sample at that time.
+    const auto p = decode_person(data);
+    if (!pending_truth_) pending_truth_ = PendingTruth{rec_us, empty_truth(rec_us)};
+    add_human(pending_truth_->msg, human(static_cast<std::int32_t>(p.id), p.pose.x, p.pose.y));
+  }
+
+  void flush_truth() {
+    out_.write_message(opt_.truth_channel, pending_truth_->utime_event, pending_truth_->msg);
+    ++sum_.truth_messages;
+    ++sum_.events;
+    pending_truth_.reset();
+  }
+
+  // The CSV's samples up to `until_us`, one GROUND_TRUTH per time.
+  void flush_csv(std::int64_t until_us) {
+    while (csv_next_ < csv_.size() && csv_[csv_next_].utime <= until_us) {
+      auto g = empty_truth(csv_[csv_next_].utime);
+      for (; csv_next_ < csv_.size() && csv_[csv_next_].utime == g.utime; ++csv_next_)
+        add_human(g, human(csv_[csv_next_].id, csv_[csv_next_].x_m, csv_[csv_next_].y_m));
+      out_.write_message(opt_.truth_channel, g.utime, g);
+      ++sum_.truth_messages;
+      ++sum_.events;
+    }
+  }
+
+  void add_odom(const RosOdometry& o, std::int64_t rec_us) {
+    const auto frame = strip_slash(o.header.frame_id);
+    if (frame_.empty()) frame_ = opt_.frame.empty() ? frame : strip_slash(opt_.frame);
+    if (frame != frame_) {
+      ++sum_.odom_skipped;
+      return;
+    }
+    const OdomSample s{opt_.record_stamps ? rec_us : o.header.stamp_us(), o.pose.x, o.pose.y, o.pose.yaw_rad()};
+    if (!odom_.empty()) {
+      if (s.utime <= odom_.back().utime) {   // out of order or repeated: not usable for interpolation
+        ++sum_.odom_skipped;
+        return;
+      }
+      sum_.odom_path_m += std::hypot(s.x - odom_.back().x, s.y - odom_.back().y);
+      heading_change_ += wrap_pi(s.yaw - odom_.back().yaw);
+    }
+    odom_.push_back(s);
+    ++sum_.odom_messages;
+  }
+
+  std::string topic_list() const {
+    std::string s;
+    for (const auto& [t, type] : all_topics_) s += (s.empty() ? "" : ", ") + t + " [" + type + "]";
+    return s;
+  }
+
+  const ImportOptions& opt_;
+  logger::LogWriter& out_;
+  ImportSummary& sum_;
+  std::vector<ScanOut> scans_;
+  std::map<std::uint32_t, std::size_t> scan_of_conn_;
+  std::set<std::uint32_t> truth_conns_, odom_conns_;
+  std::set<std::string> truth_topics_, odom_topics_;
+  std::map<std::string, std::string> all_topics_;
+  std::set<std::int32_t> people_;
+  std::optional<PendingTruth> pending_truth_;
+  std::vector<TruthRow> csv_;
+  std::size_t csv_next_ = 0;
+  std::vector<std::int64_t> offsets_us_;
+  std::vector<OdomSample> odom_;
+  std::string frame_;
+  double heading_change_ = 0;
+  std::vector<std::pair<std::int64_t, std::size_t>> scan_times_;
+};
+
+}  // namespace
+
+double ScannerSummary::rate_hz() const {
+  return scans > 1 && last_us > first_us ? double(scans - 1) / (double(last_us - first_us) * 1e-6) : 0.0;
+}
+
+ssm::laser_scan_t to_lcm_scan(const RosLaserScan& s, const std::string& scanner_id, std::int64_t utime,
+                              std::int64_t device_utime, std::int64_t* zeroed) {
+  ssm::laser_scan_t m{};
+  m.utime = utime;
+  m.device_utime = device_utime;
+  m.scanner_id = scanner_id;
+  m.seq = static_cast<std::int32_t>(s.header.seq);
+  m.angle_min_rad = s.angle_min;
+  m.angle_increment_rad = s.angle_increment;
+  m.range_min_m = s.range_min;
+  m.range_max_m = s.range_max;
+  m.scan_time_s = s.scan_time;
+  m.ranges_m.reserve(s.ranges.size());
+  for (const float r : s.ranges) {
+    const bool echo = std::isfinite(r) && r >= s.range_min && r <= s.range_max;
+    m.ranges_m.push_back(echo ? r : 0.0f);
+    if (!echo && zeroed != nullptr) ++*zeroed;
+  }
+  m.nranges = static_cast<std::int32_t>(m.ranges_m.size());
+  m.intensities.reserve(s.intensities.size());
+  for (const float v : s.intensities) m.intensities.push_back(std::isfinite(v) ? v : 0.0f);
+  m.nintensities = static_cast<std::int32_t>(m.intensities.size());
+  return m;
+}
+
+std::vector<TruthRow> load_truth_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot open");
+  std::vector<TruthRow> rows;
+  std::string line;
+  int n = 0;
+  bool data_seen = false;
+  while (std::getline(in, line)) {
+    ++n;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream is(line);
+    double t = 0, x = 0, y = 0;
+    long long id = 0;
+    std::string rest;
+    if (!(is >> t >> id >> x >> y) || (is >> rest)) {
+      if (!data_seen && rows.empty() && std::isalpha(static_cast<unsigned char>(line[first]))) {
+        data_seen = true;   // the header line
+        continue;
+      }
+      throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": expected 't, id, x, y', got '" + line + "'");
+    }
+    if (!std::isfinite(t) || !std::isfinite(x) || !std::isfinite(y) || t < 0)
+      throw std::runtime_error(file.string() + ":" + std::to_string(n) + ": not a finite time and position");
+    data_seen = true;
+    rows.push_back({std::llround(t * 1e6), static_cast<std::int32_t>(id), x, y});
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const TruthRow& a, const TruthRow& b) { return a.utime < b.utime; });
+  return rows;
+}
+
+ImportSummary run_import(const ImportOptions& opt,
+                         const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
+  if (std::filesystem::exists(opt.out)) throw std::runtime_error(opt.out.string() + ": exists (never overwritten)");
+  if (!opt.poses_csv.empty() && std::filesystem::exists(opt.poses_csv))
+    throw std::runtime_error(opt.poses_csv.string() + ": exists (never overwritten)");
+  BagReader reader(opt.bag);
+  TempFiles tmp;
+  const auto tmp_log = temp_next_to(opt.out);
+  tmp.paths.push_back(tmp_log);
+  ImportSummary sum;
+  logger::LogWriter writer(tmp_log);
+  Importer imp(opt, writer, sum);
+  BagReader::Handlers h;
+  h.on_connection = [&](const Connection& c) { imp.on_connection(c); };
+  h.on_message = [&](const BagMessage& m) { imp.on_message(m); };
+  h.on_progress = progress;
+  sum.bag = reader.read(h);
+  imp.finish();
+  writer.close();
+  std::filesystem::path tmp_poses;
+  if (!opt.poses_csv.empty()) {
+    if (sum.odom_messages == 0) throw std::runtime_error("--poses-csv: no odometry in the bag");
+    tmp_poses = temp_next_to(opt.poses_csv);
+    tmp.paths.push_back(tmp_poses);
+    std::ofstream os(tmp_poses);
+    imp.write_poses(os);
+    os.close();
+    if (!os) throw std::runtime_error(tmp_poses.string() + ": write failed");
+  }
+  rename_no_replace(tmp_log, opt.out);
+  tmp.paths.erase(tmp.paths.begin());
+  if (!tmp_poses.empty()) rename_no_replace(tmp_poses, opt.poses_csv);
+  tmp.committed = true;
+  return sum;
+}
+
+}  // namespace ssm::tools::rosbag

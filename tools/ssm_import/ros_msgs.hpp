@@ -1,0 +1,70 @@
+#pragma once
+// The few ROS 1 messages ssm_import reads, deserialized by their known layout
+// (little endian; strings and variable arrays are uint32 length + elements;
+// time is uint32 sec + uint32 nsec). Each decode reads exactly the message's
+// bytes and throws RosDecodeError (with the byte offset in the message) when
+// they are short or, for fixed-size messages, too long.
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ssm::tools::rosbag {
+
+class RosDecodeError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Known layouts by type name and md5sum (a type whose md5sum differs has
+// another layout and is not decoded).
+inline constexpr char kLaserScanType[] = "sensor_msgs/LaserScan";
+inline constexpr char kLaserScanMd5[] = "90c7ef2dc6895d81024acba2ac42f369";
+inline constexpr char kOdometryType[] = "nav_msgs/Odometry";
+inline constexpr char kOdometryMd5[] = "cd5e73d190d741a2f92e81eda573aca7";
+inline constexpr char kPersonType[] = "leg_tracker/Person";            // geometry_msgs/Pose pose, uint32 id
+inline constexpr char kPersonArrayType[] = "leg_tracker/PersonArray";  // std_msgs/Header header, Person[] people
+
+struct RosHeader {
+  std::uint32_t seq = 0;
+  std::uint32_t stamp_sec = 0, stamp_nsec = 0;
+  std::string frame_id;
+  std::int64_t stamp_us() const { return std::int64_t{stamp_sec} * 1'000'000 + stamp_nsec / 1000; }
+};
+
+struct RosLaserScan {
+  RosHeader header;
+  float angle_min = 0, angle_max = 0, angle_increment = 0, time_increment = 0, scan_time = 0, range_min = 0,
+        range_max = 0;
+  std::vector<float> ranges, intensities;
+};
+
+struct RosPose {
+  double x = 0, y = 0, z = 0;
+  double qx = 0, qy = 0, qz = 0, qw = 1;
+  double yaw_rad() const;   // heading about z
+};
+
+struct RosPerson {
+  RosPose pose;
+  std::uint32_t id = 0;
+};
+
+struct RosPersonArray {
+  RosHeader header;
+  std::vector<RosPerson> people;
+};
+
+struct RosOdometry {
+  RosHeader header;
+  std::string child_frame_id;
+  RosPose pose;   // pose.pose; its covariance and the twist are not read
+};
+
+RosLaserScan decode_laser_scan(std::span<const std::uint8_t> b);
+RosPerson decode_person(std::span<const std::uint8_t> b);
+RosPersonArray decode_person_array(std::span<const std::uint8_t> b);
+RosOdometry decode_odometry(std::span<const std::uint8_t> b);
+
+}  // namespace ssm::tools::rosbag
