@@ -15,18 +15,18 @@
 //          dropout_prob: 0.002,          # optional, default 0 (probability a beam has no echo)
 //          protocol: cola-a}             # optional, default cola-a (cola-a|cola-b|scip2)
 //       - {id: right, x: 2.3, y: 0, yaw_deg: 180, device: tim5xx, port: 2113}
-//
-// The angular range is either `fov_deg` (symmetric about the scanner's x
-// axis) or `start_deg` + `end_deg` (frame angles of the first and last beam,
-// counter-clockwise from the scanner's x axis: a cropped, asymmetric range);
-// resolution_deg must divide it into whole steps. `device: NAME` takes
-// protocol, port, range, resolution, rate, range limits, noise and latency
-// from a device profile (device_profile.hpp); keys in the entry override the
-// profile's (a `fov_deg` in the entry replaces the profile's start/end).
 //     protected_area: [[x, y], ...]     # optional polygon (>= 3 vertices); default: the
 //                                       # square that bounds every scanner's range
 //
 // In a file, `cell:` is either that mapping or the path of a cell file.
+//
+// The angular range is either `fov_deg` (symmetric about the scanner's x
+// axis) or `start_deg` + `end_deg` (frame angles of the first and last beam,
+// counter-clockwise from the scanner's x axis: a cropped, asymmetric range,
+// e.g. -30 .. 100); resolution_deg must divide it into whole steps. `device: NAME` takes
+// protocol, port, range, resolution, rate, range limits, noise and latency
+// from a device profile (device_profile.hpp); keys in the entry override the
+// profile's (a `fov_deg` in the entry replaces the profile's start/end).
 #include <filesystem>
 #include <optional>
 #include <string>
