@@ -90,7 +90,7 @@ class Scip2Emulator final : public ScannerEmulator {
                                  {scip2::parameter_line("VEND", "Hokuyo Automatic Co., Ltd."),
                                   scip2::parameter_line("PROD", "SOKUIKI Sensor UST-10LX (ssm_sim)"),
                                   scip2::parameter_line("FIRM", "1.0.0"), scip2::parameter_line("PROT", "SCIP 2.0"),
-                                  scip2::parameter_line("SERI", "H" + std::to_string(g_.serial))});
+                                  scip2::parameter_line("SERI", std::string("H").append(std::to_string(g_.serial)))});
     if (cmd == "PP")
       return scip2::format_reply(
           cmd, "00",

@@ -74,7 +74,7 @@ class Scip2Link final : public ScannerLink {
     if (!ok) return answer(std::string(echo) + ": status " + std::string(reply->status), true);
     if (code == "PP") return parameters(*reply);
     std::string text_out(echo);
-    for (const std::string_view l : reply->lines) text_out += " " + std::string(l);
+    for (const std::string_view l : reply->lines) text_out.append(" ").append(l);
     return answer(std::move(text_out), false);
   }
 
