@@ -23,10 +23,10 @@ cell:
        dropout_prob: 0.002, protocol: cola-a}
     - {id: west, x: -2.3, y: 0.0, yaw_deg: 0, fov_deg: 270, resolution_deg: 0.25,
        rate_hz: 25, range_max_m: 20.0, noise_m: 0.01, port: 2202, latency_s: 0.2,
-       dropout_prob: 0.002, protocol: cola-a}
+       dropout_prob: 0.002, protocol: cola-b}
     - {id: east, x: 2.3, y: 0.0, yaw_deg: 180, fov_deg: 270, resolution_deg: 0.25,
        rate_hz: 25, range_max_m: 20.0, noise_m: 0.01, port: 2203, latency_s: 0.2,
-       dropout_prob: 0.002, protocol: cola-a}
+       dropout_prob: 0.002, protocol: scip2}
   protected_area: [[-4.5, -4.5], [4.5, -4.5], [4.5, 4.5], [-4.5, 4.5]]
 robot:
   model: ../robots/rail7.yaml
