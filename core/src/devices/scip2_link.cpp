@@ -99,7 +99,7 @@ class Scip2Link final : public ScannerLink {
     if (!scip2::decode_scan(reply, data_, why)) return malformed(std::string(reply.echo) + ": " + why);
     const scip2::ScanCommand& e = data_.echo;
     if (e.intensities != request_.intensities || e.start_step != request_.start_step ||
-        e.end_step != request_.end_step || e.cluster != request_.cluster)
+        e.end_step != request_.end_step || e.cluster != request_.cluster || e.interval != request_.interval)
       return malformed(std::string(reply.echo) + ": echo does not match the request " +
                        scip2::format_scan_command(request_).substr(0, 15));
     const scip2::Parameters& p = *params_;

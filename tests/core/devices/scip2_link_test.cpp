@@ -232,6 +232,41 @@ TEST(Scip2Link, MalformedBlocksAreCountedAndNeverHandedOut) {
   EXPECT_EQ(c.link->counters().scans, 1u);
 }
 
+// Every single-byte corruption of a scan block, followed by two good blocks:
+// no scan ever carries other values than the good ones, and the stream
+// recovers (a corrupted terminator may take the next block with it, never
+// the one after).
+TEST(Scip2Link, NoSingleByteCorruptionPassesAsOtherData) {
+  Connected c = connect();
+  const std::string good = c.device->scan_bytes(scan_at(6'000'000));
+  const std::vector<float> want = of<DeviceScan>([&] {
+    c.link->feed(good);
+    return drain(*c.link);
+  }()).at(0).ranges_m;
+  std::size_t accepted_corrupt = 0;
+  for (const unsigned char flip : {0x01, 0x40}) {
+    for (std::size_t i = 0; i < good.size(); ++i) {
+      std::string bad = good;
+      bad[i] = static_cast<char>(static_cast<unsigned char>(bad[i]) ^ flip);
+      c.link->start();  // a clean state each time; the parameters come back below
+      c.link->feed(c.device->on_bytes("PP\n"));
+      drain(*c.link);
+      c.link->feed(bad + good + good);
+      const auto scans = of<DeviceScan>(drain(*c.link));
+      ASSERT_GE(scans.size(), 1u) << "byte " << i << " ^ " << int{flip};
+      ASSERT_LE(scans.size(), 3u);
+      for (const DeviceScan& s : scans) ASSERT_EQ(s.ranges_m, want) << "byte " << i << " ^ " << int{flip};
+      if (scans.size() == 3) {
+        ++accepted_corrupt;
+        EXPECT_TRUE(i == 11 || i == 13 || i == 14) << "byte " << i << " ^ " << int{flip};
+      }
+    }
+  }
+  // Only echo digits that change nothing leave a block whole (^ 0x01 keeps a
+  // digit a digit): cluster 01 -> 00 (the same) and the remaining-scan count.
+  EXPECT_EQ(accepted_corrupt, 3u);
+}
+
 TEST(Scip2Link, DeviceErrorsAndABlockCutByADisconnect) {
   Connected c = connect();
   c.link->feed("MD0000108001000\n0Ee\n\n");
