@@ -105,8 +105,15 @@ cola::Channel read_channel(Reader& r, bool sixteen_bit) {
   ch.step = r.u16((n + " angular step").c_str());
   const std::uint32_t count = r.count((n + " value count").c_str(), cola::kMaxValues, sixteen_bit ? 2 : 1);
   if (r.failed()) return ch;
+  // count() checked that the values are there: read them in one pass.
+  const std::string_view raw = r.bytes(static_cast<std::size_t>(count) * (sixteen_bit ? 2 : 1), "values");
+  const auto* b = reinterpret_cast<const std::uint8_t*>(raw.data());
   ch.values.resize(count);
-  for (std::uint32_t i = 0; i < count; ++i) ch.values[i] = sixteen_bit ? r.u16("value") : r.u8("value");
+  if (sixteen_bit) {
+    for (std::uint32_t i = 0; i < count; ++i) ch.values[i] = static_cast<std::uint32_t>(b[2 * i] << 8 | b[2 * i + 1]);
+  } else {
+    for (std::uint32_t i = 0; i < count; ++i) ch.values[i] = b[i];
+  }
   if (!r.failed() && ch.scale <= 0.0f) r.fail(n + " scale factor must be > 0");
   return ch;
 }
