@@ -2,22 +2,17 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
 #include "import.hpp"
 #include "ssm/common/auth_config.hpp"
+#include "ssm/common/clock.hpp"
 #include "ssm/common/process.hpp"
 #include "ssm/core/base/log_rate_limit.hpp"
 
 namespace {
-
-std::int64_t mono_us() {
-  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 double deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 
@@ -86,16 +81,17 @@ int main(int argc, char** argv) {
   common::setup_logging("ssm_import", log_level);
   opt.bag = bag_file;
   opt.out = out;
+  const common::SystemClock clock;
   core::LogRateLimit once_a_second;
   const auto progress = [&](std::uint64_t done, std::uint64_t total) {
-    if (quiet || !once_a_second.allow(mono_us())) return;
+    if (quiet || !once_a_second.allow(clock.now_mono())) return;
     std::fprintf(stderr, "ssm_import: %s: %5.1f %%\n", bag_file.c_str(), total ? 100.0 * double(done) / double(total) : 100.0);
   };
   try {
     if (!key_file.empty()) opt.key = common::load_key_or_throw(key_file);
-    const auto t0 = mono_us();
+    const auto t0 = clock.now_mono();
     const auto s = tools::rosbag::run_import(opt, progress);
-    print_summary(opt, s, double(mono_us() - t0) * 1e-6);
+    print_summary(opt, s, double(clock.now_mono() - t0) * 1e-6);
     return 0;
   } catch (const std::exception& e) {
     spdlog::critical("{}", e.what());

@@ -13,15 +13,15 @@ class Cursor {
  public:
   explicit Cursor(std::span<const std::uint8_t> b) : b_(b) {}
   template <class T>
-  T get() {
-    need(sizeof(T), "a field");
+  T get(const char* what = "a field") {
+    need(sizeof(T), what);
     T v;
     std::memcpy(&v, b_.data() + p_, sizeof(T));
     p_ += sizeof(T);
     return v;
   }
   std::uint32_t length(std::size_t element_bytes, const char* what) {
-    const auto n = get<std::uint32_t>();
+    const auto n = get<std::uint32_t>(what);
     need(std::uint64_t{n} * element_bytes, what);
     return n;
   }

@@ -113,7 +113,6 @@ class BagBuilder {
     for (const auto& [conn, entries] : chunk_.index) {
       Bytes d;
       for (const auto& [t, off] : entries) {
-        Bytes tb;
         const auto rt = raw_time(t);
         d.insert(d.end(), rt.begin(), rt.end());
         put32(d, off);

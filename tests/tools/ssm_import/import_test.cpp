@@ -307,6 +307,43 @@ TEST_F(ImportTest, TruthFromACsvInsteadOfTheBagsAnnotations) {
   EXPECT_THROW(load_truth_csv(dir_ / "bad.csv"), std::runtime_error);
 }
 
+TEST_F(ImportTest, AMessageThatDoesNotDecodeIsCountedAndSkipped) {
+  namespace b = test::bag;
+  BagBuilder bb;
+  bb.begin_chunk(BagBuilder::Compression::kNone);
+  b::Scan sc;
+  sc.stamp_ns = kT0;
+  sc.range_max = 10;
+  sc.ranges = {1.0f, 2.0f};
+  auto cut = b::laser_scan(sc);
+  cut.resize(cut.size() - 3);   // the intensity count cut off
+  bb.message(kScanConn, kT0, cut);
+  sc.stamp_ns = kT0 + 100 * kMs;
+  bb.message(kScanConn, kT0 + 100 * kMs, b::laser_scan(sc));
+  auto long_person = b::person(1, 0, 0);
+  long_person.push_back(0);   // a byte too many
+  bb.message(kPersonConn, kT0 + 100 * kMs, long_person);
+  bb.end_chunk();
+  auto opt = options(write_bag(bb.finish()));
+  const auto s = run_import(opt);
+  EXPECT_EQ(s.decode_errors, 2);
+  EXPECT_NE(s.first_decode_error.find("/robot/front_scan (chunk at byte 4109): message cut off in intensities"),
+            std::string::npos) << s.first_decode_error;
+  const auto ev = read_log(opt.out);
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(decode<laser_scan_t>(ev[0]).utime, 100'100'000);
+}
+
+TEST_F(ImportTest, Bz2DataThatDoNotDecompressAreRefused) {
+  auto bytes = build().bytes;
+  const std::string sig = "BZh9";
+  const auto at = std::search(bytes.begin(), bytes.end(), sig.begin(), sig.end());
+  ASSERT_NE(at, bytes.end());
+  at[20] ^= 0x55;   // inside the first compressed block
+  const auto what = expect_refused(write_bag(bytes), build().chunk2_at);
+  EXPECT_NE(what.find("bz2 data do not decompress"), std::string::npos) << what;
+}
+
 TEST_F(ImportTest, ABagCutAnywhereIsRefusedWithItsOffsetAndNoOutput) {
   const auto built = build();
   const auto& full = built.bytes;
