@@ -217,7 +217,7 @@ Parsed parse_telegram(std::string_view body) {
   for (std::uint32_t i = 0; i < n8 && !c.failed(); ++i) t.channels8.push_back(read_channel(c, false));
   if (c.flag("position flag")) {
     std::vector<std::uint32_t> pos;
-    for (int i = 0; i < 7 && !c.failed(); ++i) pos.push_back(c.hex("position value"));
+    for (std::size_t i = 0; i < kPositionValues && !c.failed(); ++i) pos.push_back(c.hex("position value"));
     t.position = pos;
   }
   // Name and comment are read by their length: a factory-default LMS1xx

@@ -310,7 +310,7 @@ std::string encode_scan(const cola::ScanTelegram& t) {
   for (const auto& ch : t.channels8) put_channel(s, ch, false);
   put(s, t.position ? 1 : 0, 2);
   if (t.position) {
-    for (std::size_t i = 0; i < 8; ++i) {
+    for (std::size_t i = 0; i < cola::kPositionValues; ++i) {
       const std::uint32_t v = i < t.position->size() ? (*t.position)[i] : 0;
       put(s, v, i < 6 ? 4 : 1);
     }

@@ -199,6 +199,18 @@ TEST(ColaA, CountedStringsAreByteExact) {
   EXPECT_EQ(parse_ok(with_replaced(body, "1 B not defined", "1 0")).device_name.value_or("?"), "");
 }
 
+TEST(ColaA, PositionBlockHasEightValues) {
+  // x, y, z, rotation x, y, z (REALs), rotation type, transmit-name flag;
+  // then the name flag.
+  const ScanTelegram t = parse_ok(with_replaced(kNegative, "4E20 0 0 0 0 0", "4E20 0 1 3F800000 0 0 0 0 42B40000 1 0 0 0 0 0"));
+  ASSERT_TRUE(t.position.has_value());
+  ASSERT_EQ(t.position->size(), kPositionValues);
+  EXPECT_EQ((*t.position)[0], 0x3F800000u);
+  EXPECT_EQ((*t.position)[5], 0x42B40000u);
+  EXPECT_EQ((*t.position)[6], 1u);
+  EXPECT_EQ((*t.position)[7], 0u);
+}
+
 TEST(ColaA, RejectsTruncatedTelegrams) {
   const std::string full = kDistRssi;
   // Cut after the header, inside DIST1 values, inside RSSI1 and before the trailing flags.

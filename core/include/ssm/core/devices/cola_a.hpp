@@ -33,6 +33,7 @@ inline constexpr std::size_t kMaxTelegramBytes = 256 * 1024;
 inline constexpr std::uint32_t kMaxValues = 16384;
 inline constexpr std::uint32_t kMaxChannels = 16;
 inline constexpr std::uint32_t kMaxEncoders = 8;
+inline constexpr std::size_t kPositionValues = 8;
 // Device name and comment (SICK allows 16 and 128 characters; generous).
 inline constexpr std::uint32_t kMaxStringBytes = 256;
 
@@ -80,8 +81,8 @@ struct ScanTelegram {
   std::vector<Encoder> encoders;
   std::vector<Channel> channels16;
   std::vector<Channel> channels8;
-  // Position block when present, raw: CoLa-A its 7 tokens; CoLa-B 8 values
-  // (x, y, z, rotation x, y, z as float32 bits, rotation type, transmit-name flag).
+  // Position block when present, raw, kPositionValues of them: x, y, z,
+  // rotation x, y, z (REAL, float32 bits), rotation type, transmit-name flag.
   std::optional<std::vector<std::uint32_t>> position;
   std::optional<std::string> device_name;
   std::optional<std::string> comment;
