@@ -165,6 +165,36 @@ TEST(Scip2Link, DecodesAScanIntoTheDeviceGeometry) {
   EXPECT_EQ(k.telegrams, 5u);  // QT, VV, PP, the MD acknowledgement, the scan
 }
 
+// The URG-04LX profile's asymmetric field (-119.53125 .. 119.8828125 deg in
+// 360/1024 deg steps, 10 Hz): the emulator numbers its 682 steps 0..681 with
+// the front at round(119.53125 / 0.3515625) = 340, and the link's geometry
+// from that PP is the profile's again.
+TEST(Scip2Link, AnAsymmetricFieldRoundTrips) {
+  EmulatedGeometry g;
+  g.angle_min_rad = -119.53125 * kDeg;
+  g.resolution_rad = 0.3515625 * kDeg;
+  g.beam_count = 682;
+  g.rate_hz = 10.0;
+  g.range_min_m = 0.02;
+  g.range_max_m = 5.6;
+  auto link = make_scip2_link();
+  auto dev = make_scip2_emulator(g);
+  for (const std::string& r : link->start()) link->feed(dev->on_bytes(r));
+  const auto evs = drain(*link);
+  EXPECT_EQ(of<LinkAnswer>(evs).back().text, "PP: UST-10LX, steps 0..681 front 340 of 1024, 20..5600 mm, 600 rpm");
+  ASSERT_EQ(of<LinkSend>(evs).at(0).bytes, "MD0000068101000\n");
+  link->feed(dev->on_bytes(of<LinkSend>(evs)[0].bytes));
+  link->feed(dev->scan_bytes(scan_at(1'000'000, 682)));
+  const auto scans = of<DeviceScan>(drain(*link));
+  ASSERT_EQ(scans.size(), 1u);
+  EXPECT_NEAR(scans[0].angle_min_rad, -119.53125 * kDeg, 1e-12);  // -340 x 2 pi / 1024
+  EXPECT_NEAR(scans[0].angle_increment_rad, 0.3515625 * kDeg, 1e-12);
+  EXPECT_EQ(scans[0].ranges_m.size(), 682u);
+  EXPECT_DOUBLE_EQ(scans[0].scan_time_s, 0.1);
+  // Sweep over steps 0..681: 681 / 1024 x 100 ms = 66.50390625 ms -> 66504 us.
+  EXPECT_EQ(scans[0].device_transmission_us - scans[0].device_scan_us, 66'504);
+}
+
 TEST(Scip2Link, MeCarriesIntensities) {
   Connected c = connect(true);
   ASSERT_EQ(of<LinkSend>(c.handshake).at(0).bytes, "ME0000108001000\n");
