@@ -54,10 +54,7 @@ void rename_no_replace(const std::filesystem::path& from, const std::filesystem:
     throw std::runtime_error(to.string() + ": cannot create: " + std::strerror(errno));
 }
 
-struct OdomSample {
-  std::int64_t utime;
-  double x, y, yaw;
-};
+using OdomSample = ScannerSummary::Pose2;
 
 double wrap_pi(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
@@ -102,6 +99,7 @@ class Importer {
                                  "): choose one with --odom-topic");
       odom_conns_.insert(c.id);
     }
+    if ((c.type == kTfType || c.type == kTfOldType) && c.md5sum == kTfMd5) tf_conns_.insert(c.id);
     all_topics_[c.topic] = c.type;
   }
 
@@ -116,6 +114,8 @@ class Importer {
         add_truth(*m.connection, m.data, rec_us);
       else if (odom_conns_.contains(m.connection->id))
         add_odom(decode_odometry(m.data), rec_us);
+      else if (tf_conns_.contains(m.connection->id) && !opt_.poses_csv.empty())
+        for (const auto& t : decode_tf(m.data)) mounts_.try_emplace(strip_slash(t.child_frame_id), t);
     } catch (const RosDecodeError& e) {
       if (sum_.decode_errors++ == 0)
         sum_.first_decode_error = m.connection->topic + " (chunk at byte " + std::to_string(m.chunk_offset) + "): " +
@@ -142,6 +142,11 @@ class Importer {
     if (opt_.truth_csv.empty())
       for (const auto& t : truth_topics_) sum_.truth_source += (sum_.truth_source.empty() ? "" : ", ") + t;
     sum_.people = static_cast<std::int64_t>(people_.size());
+    for (auto& so : scans_) {
+      const auto m = mounts_.find(strip_slash(so.summary.frame_id));
+      if (m != mounts_.end() && strip_slash(m->second.header.frame_id) == base_frame_)
+        so.summary.mount = OdomSample{0, m->second.transform.x, m->second.transform.y, m->second.transform.yaw_rad()};
+    }
     for (auto& s : scans_) sum_.scanners.push_back(s.summary);
     if (!offsets_us_.empty()) {
       std::nth_element(offsets_us_.begin(), offsets_us_.begin() + offsets_us_.size() / 2, offsets_us_.end());
@@ -161,9 +166,12 @@ class Importer {
                               " (each scan's base pose: --poses-csv)");
   }
 
-  // utime, scanner id, x, y, yaw of the base in the odometry frame at each scan.
+  // At each scan: the base's pose in the odometry frame and the scanner's, the
+  // base's composed with the scanner's mount on it (the first /tf transform
+  // from the base frame to the scan's frame; none known: the base's pose).
   void write_poses(std::ostream& os) {
-    os << "# utime_us,scanner_id,x_m,y_m,yaw_rad (base pose in frame " << frame_ << ", from " << sum_.odom_topic << ")\n";
+    os << "# base and scanner pose in frame " << frame_ << " from " << sum_.odom_topic
+       << "\nutime_us,scanner_id,base_x_m,base_y_m,base_yaw_rad,scanner_x_m,scanner_y_m,scanner_yaw_rad\n";
     os.precision(17);
     for (const auto& [t, idx] : scan_times_) {
       const auto p = pose_at(odom_, t);
@@ -171,7 +179,11 @@ class Importer {
         ++sum_.poses_outside_odometry;
         continue;
       }
-      os << t << ',' << scans_[idx].summary.id << ',' << p->x << ',' << p->y << ',' << p->yaw << '\n';
+      const auto mount = scans_[idx].summary.mount.value_or(OdomSample{});
+      const double c = std::cos(p->yaw), s = std::sin(p->yaw);
+      os << t << ',' << scans_[idx].summary.id << ',' << p->x << ',' << p->y << ',' << p->yaw << ','
+         << p->x + c * mount.x - s * mount.y << ',' << p->y + s * mount.x + c * mount.y << ','
+         << wrap_pi(p->yaw + mount.yaw) << '\n';
       ++sum_.poses_written;
     }
   }
@@ -301,7 +313,10 @@ class Importer {
 
   void add_odom(const RosOdometry& o, std::int64_t rec_us) {
     const auto frame = strip_slash(o.header.frame_id);
-    if (frame_.empty()) frame_ = opt_.frame.empty() ? frame : strip_slash(opt_.frame);
+    if (frame_.empty()) {
+      frame_ = opt_.frame.empty() ? frame : strip_slash(opt_.frame);
+      base_frame_ = strip_slash(o.child_frame_id);
+    }
     if (frame != frame_) {
       ++sum_.odom_skipped;
       return;
@@ -330,7 +345,8 @@ class Importer {
   ImportSummary& sum_;
   std::vector<ScanOut> scans_;
   std::map<std::uint32_t, std::size_t> scan_of_conn_;
-  std::set<std::uint32_t> truth_conns_, odom_conns_;
+  std::set<std::uint32_t> truth_conns_, odom_conns_, tf_conns_;
+  std::map<std::string, RosTransform> mounts_;   // by child frame
   std::set<std::string> truth_topics_, odom_topics_;
   std::map<std::string, std::string> all_topics_;
   std::set<std::int32_t> people_;
@@ -339,7 +355,7 @@ class Importer {
   std::size_t csv_next_ = 0;
   std::vector<std::int64_t> offsets_us_;
   std::vector<OdomSample> odom_;
-  std::string frame_;
+  std::string frame_, base_frame_;
   double heading_change_ = 0;
   std::vector<std::pair<std::int64_t, std::size_t>> scan_times_;
 };

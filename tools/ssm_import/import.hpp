@@ -38,6 +38,11 @@ struct ScannerSummary {
   std::int64_t scans = 0, zeroed_ranges = 0, beams_min = 0, beams_max = 0;
   double angle_min_rad = 0, angle_max_rad = 0, angle_increment_rad = 0, range_max_m = 0;
   std::int64_t first_us = 0, last_us = 0;
+  struct Pose2 {
+    std::int64_t utime = 0;
+    double x = 0, y = 0, yaw = 0;
+  };
+  std::optional<Pose2> mount;   // on the odometry's base frame, from /tf (with --poses-csv)
   double rate_hz() const;
 };
 

@@ -39,9 +39,16 @@ void print_summary(const ssm::tools::rosbag::ImportOptions& o, const ssm::tools:
     std::fprintf(stderr, "  odometry %s (frame %s): %lld poses (%lld skipped), path %.2f m, heading change %.1f deg\n",
                  s.odom_topic.c_str(), s.odom_frame.c_str(), static_cast<long long>(s.odom_messages),
                  static_cast<long long>(s.odom_skipped), s.odom_path_m, deg(s.odom_heading_change_rad));
-  if (!o.poses_csv.empty())
+  if (!o.poses_csv.empty()) {
     std::fprintf(stderr, "  scan poses -> %s: %lld (%lld scans outside the odometry's span)\n", o.poses_csv.c_str(),
                  static_cast<long long>(s.poses_written), static_cast<long long>(s.poses_outside_odometry));
+    for (const auto& sc : s.scanners)
+      if (sc.mount)
+        std::fprintf(stderr, "  %s mounted at x %.3f m, y %.3f m, yaw %.1f deg on the base (/tf)\n", sc.id.c_str(),
+                     sc.mount->x, sc.mount->y, deg(sc.mount->yaw));
+      else
+        std::fprintf(stderr, "  %s: no /tf mount on the base: its pose is the base's\n", sc.id.c_str());
+  }
   std::fprintf(stderr, "  scan header stamps - record times: median %+.3f s\n", s.median_stamp_offset_s);
   if (s.decode_errors > 0)
     spdlog::warn("{} messages did not decode (skipped); the first: {}", s.decode_errors, s.first_decode_error);

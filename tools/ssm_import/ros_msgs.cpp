@@ -136,4 +136,16 @@ RosOdometry decode_odometry(std::span<const std::uint8_t> b) {
   return o;
 }
 
+std::vector<RosTransform> decode_tf(std::span<const std::uint8_t> b) {
+  Cursor c(b);
+  std::vector<RosTransform> out(c.length(4 * 4 + 4 + 7 * sizeof(double), "transforms"));
+  for (auto& t : out) {
+    t.header = header(c);
+    t.child_frame_id = c.string("child_frame_id");
+    t.transform = pose(c);
+  }
+  c.expect_end(kTfType);
+  return out;
+}
+
 }  // namespace ssm::tools::rosbag

@@ -23,6 +23,9 @@ inline constexpr char kLaserScanType[] = "sensor_msgs/LaserScan";
 inline constexpr char kLaserScanMd5[] = "90c7ef2dc6895d81024acba2ac42f369";
 inline constexpr char kOdometryType[] = "nav_msgs/Odometry";
 inline constexpr char kOdometryMd5[] = "cd5e73d190d741a2f92e81eda573aca7";
+inline constexpr char kTfType[] = "tf2_msgs/TFMessage";   // tf/tfMessage has the same layout and md5sum
+inline constexpr char kTfOldType[] = "tf/tfMessage";
+inline constexpr char kTfMd5[] = "94810edda583a504dfda3829e70d7eec";
 inline constexpr char kPersonType[] = "leg_tracker/Person";            // geometry_msgs/Pose pose, uint32 id
 inline constexpr char kPersonArrayType[] = "leg_tracker/PersonArray";  // std_msgs/Header header, Person[] people
 
@@ -62,9 +65,16 @@ struct RosOdometry {
   RosPose pose;   // pose.pose; its covariance and the twist are not read
 };
 
+struct RosTransform {
+  RosHeader header;          // header.frame_id: the parent
+  std::string child_frame_id;
+  RosPose transform;         // translation as x, y, z; rotation as the quaternion
+};
+
 RosLaserScan decode_laser_scan(std::span<const std::uint8_t> b);
 RosPerson decode_person(std::span<const std::uint8_t> b);
 RosPersonArray decode_person_array(std::span<const std::uint8_t> b);
 RosOdometry decode_odometry(std::span<const std::uint8_t> b);
+std::vector<RosTransform> decode_tf(std::span<const std::uint8_t> b);   // TFMessage: TransformStamped[]
 
 }  // namespace ssm::tools::rosbag

@@ -214,4 +214,19 @@ inline Bytes odometry(std::uint64_t stamp_ns, double x, double y, double qz, dou
   return b;
 }
 
+struct Tf {
+  std::string parent, child;
+  double x, y;   // no rotation
+};
+inline Bytes tf_message(const std::vector<Tf>& tfs) {
+  Bytes b;
+  put32(b, static_cast<std::uint32_t>(tfs.size()));
+  for (const auto& t : tfs) {
+    header(b, 0, 0, t.parent);
+    put_string(b, t.child);
+    pose(b, t.x, t.y);
+  }
+  return b;
+}
+
 }  // namespace ssm::test::bag

@@ -7,6 +7,8 @@
 #include <lcm/lcm-cpp.hpp>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -39,6 +41,7 @@ const Conn kScanConn{0, "/robot/front_scan", kLaserScanType, kLaserScanMd5, "Hea
 const Conn kPersonConn{1, "/ground_truth_people_tracks", kPersonType, "b3f7b0e7a8ce4cd2f8d2c4f4b6b0a5b3",
                        "geometry_msgs/Pose pose\nuint32 id\n"};
 const Conn kOdomConn{2, "/odom", kOdometryType, kOdometryMd5, "Header header\n..."};
+const Conn kTfConn{3, "/tf", kTfType, kTfMd5, "geometry_msgs/TransformStamped[] transforms\n..."};
 
 struct Built {
   Bytes bytes;
@@ -54,6 +57,7 @@ Built build(BagBuilder::Compression second = BagBuilder::Compression::kBz2) {
   BagBuilder bb;
   bb.begin_chunk(BagBuilder::Compression::kNone);
   bb.message(kOdomConn, kT0, b::odometry(kT0, 0.0, 0.0, 0.0, 1.0));
+  bb.message(kTfConn, kT0, b::tf_message({{"/base_link", "wheel", 9, 9}, {"base_link", "laser", 0.5, 0.1}}));
   b::Scan a;
   a.seq = 7;
   a.stamp_ns = kT0;
@@ -222,30 +226,42 @@ TEST_F(ImportTest, ScansAndPeopleFromAnUncompressedAndABz2ChunkMappedFieldByFiel
   EXPECT_EQ(s.bag.chunks, 2u);
   EXPECT_EQ(s.bag.compressions.at("bz2"), 1u);
   EXPECT_EQ(s.bag.chunk_infos, 2u);
-  EXPECT_EQ(s.bag.index_records, 6u);
+  EXPECT_EQ(s.bag.index_records, 7u);
   // Odometry: (0,0,0) -> (1,2,90 deg); scan b (stamp 100.100 s) is halfway.
   EXPECT_EQ(s.odom_messages, 2);
   EXPECT_EQ(s.odom_frame, "odom");
   EXPECT_NEAR(s.odom_path_m, std::sqrt(5.0), 1e-12);
   EXPECT_NEAR(s.odom_heading_change_rad, std::numbers::pi / 2, 1e-12);
   EXPECT_EQ(s.poses_written, 2);
+  // The scanner ("laser") sits at (0.5, 0.1) on base_link (/tf): at 45 deg
+  // its pose is the base's plus (0.5 cos 45 - 0.1 sin 45, 0.5 sin 45 + 0.1 cos 45).
+  ASSERT_TRUE(s.scanners[0].mount.has_value());
+  EXPECT_DOUBLE_EQ(s.scanners[0].mount->x, 0.5);
+  EXPECT_DOUBLE_EQ(s.scanners[0].mount->y, 0.1);
   std::ifstream poses(opt.poses_csv);
-  std::string header, l1, l2;
-  std::getline(poses, header);
-  std::getline(poses, l1);
-  std::getline(poses, l2);
-  EXPECT_EQ(l1, "100000000,front_scan,0,0,0");
-  std::istringstream is(l2);
-  std::string t, id, x, y, yaw;
-  std::getline(is, t, ',');
-  std::getline(is, id, ',');
-  std::getline(is, x, ',');
-  std::getline(is, y, ',');
-  std::getline(is, yaw, ',');
-  EXPECT_EQ(t, "100100000");
-  EXPECT_DOUBLE_EQ(std::stod(x), 0.5);
-  EXPECT_DOUBLE_EQ(std::stod(y), 1.0);
-  EXPECT_NEAR(std::stod(yaw), std::numbers::pi / 4, 1e-12);
+  std::string line;
+  std::vector<std::vector<double>> rows;
+  while (std::getline(poses, line)) {
+    if (line.empty() || !std::isdigit(static_cast<unsigned char>(line[0]))) continue;
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream is(line);
+    std::string id;
+    double t = 0, v = 0;
+    is >> t >> id;
+    EXPECT_EQ(id, "front_scan");
+    std::vector<double> row{t};
+    while (is >> v) row.push_back(v);
+    rows.push_back(row);
+  }
+  ASSERT_EQ(rows.size(), 2u);
+  const double h = std::sqrt(0.5);
+  const std::vector<std::vector<double>> expected{
+      {100'000'000, 0, 0, 0, 0.5, 0.1, 0},
+      {100'100'000, 0.5, 1.0, std::numbers::pi / 4, 0.5 + 0.5 * h - 0.1 * h, 1.0 + 0.5 * h + 0.1 * h, std::numbers::pi / 4}};
+  for (std::size_t r = 0; r < 2; ++r) {
+    ASSERT_EQ(rows[r].size(), 7u);
+    for (std::size_t i = 0; i < 7; ++i) EXPECT_NEAR(rows[r][i], expected[r][i], 1e-12) << "row " << r << " column " << i;
+  }
 }
 
 TEST_F(ImportTest, IdsRecordStampsAndATopicThatIsNotInTheBag) {
