@@ -323,6 +323,53 @@ TEST_F(ImportTest, TruthFromACsvInsteadOfTheBagsAnnotations) {
   EXPECT_THROW(load_truth_csv(dir_ / "bad.csv"), std::runtime_error);
 }
 
+TEST_F(ImportTest, PersonArraysAtTheirHeaderStampAndOdometryInAnotherFrameSkipped) {
+  namespace b = test::bag;
+  const Conn arrays{4, "/people", kPersonArrayType, "0", "std_msgs/Header header\nPerson[] people\n"};
+  BagBuilder bb;
+  bb.begin_chunk(BagBuilder::Compression::kBz2);
+  b::Scan sc;
+  sc.stamp_ns = kT0;
+  sc.range_max = 10;
+  sc.ranges = {1.0f};
+  bb.message(kScanConn, kT0, b::laser_scan(sc));
+  bb.message(kOdomConn, kT0, b::odometry(kT0, 0.0, 0.0, 0.0, 1.0));
+  Bytes a;
+  b::header(a, 1, kT0 + 30 * kMs, "laser");
+  b::put32(a, 2);
+  const auto p1 = b::person(8, -1.25, 3.5);
+  const auto p2 = b::person(9, 0.75, 0.5);
+  a.insert(a.end(), p1.begin(), p1.end());
+  a.insert(a.end(), p2.begin(), p2.end());
+  bb.message(arrays, kT0 + 70 * kMs, a);   // recorded 40 ms after its stamp
+  bb.end_chunk();
+  auto opt = options(write_bag(bb.finish()));
+  opt.frame = "map";   // the odometry is in "odom": none used
+  const auto s = run_import(opt);
+  const auto ev = read_log(opt.out);
+  ASSERT_EQ(ev.size(), 2u);
+  EXPECT_EQ(ev[1].channel, "GROUND_TRUTH");
+  EXPECT_EQ(ev[1].utime, 100'070'000);
+  const auto g = decode<ground_truth_t>(ev[1]);
+  EXPECT_EQ(g.utime, 100'030'000);
+  ASSERT_EQ(g.nhumans, 2);
+  EXPECT_EQ(g.humans[0].id, 8);
+  EXPECT_DOUBLE_EQ(g.humans[0].x_m, -1.25);
+  EXPECT_DOUBLE_EQ(g.humans[0].y_m, 3.5);
+  EXPECT_EQ(g.humans[1].id, 9);
+  EXPECT_EQ(s.truth_source, "/people");
+  EXPECT_EQ(s.odom_messages, 0);
+  EXPECT_EQ(s.odom_skipped, 1);
+
+  auto poses = options(opt.bag);
+  poses.out = dir_ / "poses.lcm";
+  poses.frame = "map";
+  poses.poses_csv = dir_ / "poses.csv";
+  EXPECT_THROW(run_import(poses), std::runtime_error);   // no odometry in that frame
+  EXPECT_FALSE(fs::exists(poses.out));
+  EXPECT_FALSE(fs::exists(poses.poses_csv));
+}
+
 TEST_F(ImportTest, AMessageThatDoesNotDecodeIsCountedAndSkipped) {
   namespace b = test::bag;
   BagBuilder bb;
