@@ -21,8 +21,7 @@ cell:
     - {type: circle, x: 1.6, y: 2.1, r: 0.05}
   scanners:
     - {id: tim, x: -2.3, y: 0.0, yaw_deg: 0, device: tim5xx, latency_s: 0.1, dropout_prob: 0.002}
-    - {id: ust, x: 2.3, y: 0.0, yaw_deg: 180, device: ust10lx, latency_s: 0.05, dropout_prob: 0.002,
-       protocol: cola-a}
+    - {id: ust, x: 2.3, y: 0.0, yaw_deg: 180, device: ust10lx, latency_s: 0.05, dropout_prob: 0.002}
   # Where people are tracked and occlusions matter.
   protected_area: [[-4.5, -4.5], [4.5, -4.5], [4.5, 4.5], [-4.5, 4.5]]
 robot:
