@@ -1,5 +1,9 @@
 # ssm_import: converts recordings of other systems (ROS 1 bags) to the project's LCM logs.
-find_package(BZip2 REQUIRED)
+find_package(BZip2)
+if(NOT BZip2_FOUND)
+  message(STATUS "ssm_import skipped: libbz2 not found (scripts/install_deps.sh installs libbz2-dev)")
+  return()
+endif()
 add_library(ssm_import_lib STATIC bag_reader.cpp ros_msgs.cpp import.cpp)
 target_include_directories(ssm_import_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ssm_import_lib PUBLIC ssm_logio ssm_lcmtypes ssm_common BZip2::BZip2 PRIVATE ssm_warnings)
