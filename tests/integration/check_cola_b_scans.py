@@ -3,6 +3,7 @@
 JSON lines on stdin) against the scenario's geometry, beam by beam.
 
 Usage: check_cola_b_scans.py SCENARIO.yaml
+       check_cola_b_scans.py --hostile SUMMARY.json   (the fake_cola_b_server.py run)
 
 Every scanner of the scenario speaks CoLa-B with noise_m 0 and dropout_prob
 0, so each beam reads exactly what a ray from the scanner hits first among
@@ -13,6 +14,10 @@ written out below), at the simulator's beam angles (start + i x resolution);
 every logged beam must be within 1 mm of it (the wire carries whole mm).
 The angles the driver reports come from the telegram (1/10000 degree), so
 they are checked against the scenario to that precision.
+
+With --hostile: the driver published exactly the scans the fake server sent
+as valid (by seq), each whole (every range 1000 + seq mm), and its HEALTH
+counts exactly the malformed frames it sent.
 """
 import json
 import math
@@ -64,11 +69,8 @@ def expected_ranges(sc, circles):
     return start, step, out
 
 
-def main():
-    scenario = yaml.safe_load(open(sys.argv[1]))
-    circles = circles_of(scenario)
-    scanners = {s["id"]: s for s in scenario["cell"]["scanners"]}
-    scans = {sid: [] for sid in scanners}
+def read_log(ids):
+    scans = {sid: [] for sid in ids}
     health = {}
     for line in sys.stdin:
         ev = json.loads(line)
@@ -76,7 +78,33 @@ def main():
         if ch.startswith("SCAN_") and ch[5:] in scans:
             scans[ch[5:]].append(ev["msg"])
         elif ch == "HEALTH" and ev["msg"]["process"] == "scanner_driver":
-            health[ev["msg"]["instance"]] = dict(zip(ev["msg"]["metric_names"], ev["msg"]["metric_values"]))
+            health.setdefault(ev["msg"]["instance"], []).append(
+                dict(zip(ev["msg"]["metric_names"], ev["msg"]["metric_values"])))
+    return scans, health
+
+
+def hostile(summary):
+    scans, health = read_log(["fake"])
+    seqs = [m["seq"] for m in scans["fake"]]
+    print("published seqs", seqs, "; valid sent", summary["valid"])
+    errors = [] if seqs == summary["valid"] else ["published scans are not exactly the valid ones"]
+    for m in scans["fake"]:
+        want = (1000 + m["seq"]) / 1000.0
+        if m["nranges"] != summary["beams"] or any(abs(r - want) > 1e-6 for r in m["ranges_m"]):
+            errors.append(f"seq {m['seq']}: {m['nranges']} beams, not all {want} m")
+    hs = health.get("fake", [{}])
+    malformed = max(h.get("malformed_telegrams", 0) for h in hs)
+    print("HEALTH malformed_telegrams", malformed, "; malformed sent", summary["malformed"],
+          "; garbage_bytes", max(h.get("garbage_bytes", 0) for h in hs))
+    if malformed != summary["malformed"]:
+        errors.append("HEALTH does not count the malformed frames")
+    return errors
+
+
+def geometry(scenario):
+    circles = circles_of(scenario)
+    scanners = {s["id"]: s for s in scenario["cell"]["scanners"]}
+    scans, health = read_log(scanners)
     errors = []
     for sid, sc in scanners.items():
         start, step, want = expected_ranges(sc, circles)
@@ -103,9 +131,17 @@ def main():
                     break
                 worst = max(worst, abs(r - w))
         print(f"{sid}: largest range error {worst * 1000:.3f} mm over {len(got) * len(want)} beams")
-        h = health.get(sid)
+        h = health.get(sid, [None])[-1]
         if not h or h.get("connected") != 1 or h.get("malformed_telegrams") != 0:
             errors.append(f"{sid}: last HEALTH {h}")
+    return errors
+
+
+def main():
+    if sys.argv[1] == "--hostile":
+        errors = hostile(json.load(open(sys.argv[2])))
+    else:
+        errors = geometry(yaml.safe_load(open(sys.argv[1])))
     for e in errors:
         print("FAIL:", e)
     sys.exit(1 if errors else 0)

@@ -78,26 +78,7 @@ sleep 0.6  # at least two HEALTH periods after the last byte
 stop_bg driver
 sleep 0.2
 stop_bg logger2
-"$BIN/ssm_logtool" dump "$work/fake.lcm" | python3 -c '
-import json, sys
-summary = json.load(open(sys.argv[1]))
-scans, health = [], []
-for line in sys.stdin:
-    ev = json.loads(line)
-    if ev["channel"] == "SCAN_fake":
-        scans.append(ev["msg"])
-    elif ev["channel"] == "HEALTH" and ev["msg"]["process"] == "scanner_driver":
-        health.append(dict(zip(ev["msg"]["metric_names"], ev["msg"]["metric_values"])))
-seqs = [m["seq"] for m in scans]
-print("published seqs", seqs, "; valid sent", summary["valid"])
-assert seqs == summary["valid"], "published scans are not exactly the valid ones"
-for m in scans:
-    assert m["nranges"] == summary["beams"], "seq %d: %d beams" % (m["seq"], m["nranges"])
-    want = (1000 + m["seq"]) / 1000.0
-    assert all(abs(r - want) < 1e-6 for r in m["ranges_m"]), "seq %d: ranges are not all %g" % (m["seq"], want)
-malformed = max(h.get("malformed_telegrams", 0) for h in health)
-print("HEALTH malformed_telegrams", malformed, "; malformed sent", summary["malformed"],
-      "; garbage_bytes", max(h.get("garbage_bytes", 0) for h in health))
-assert malformed == summary["malformed"], "HEALTH does not count the malformed frames"
-' "$work/summary.json" || fail "the driver did not publish exactly the valid CoLa-B scans"
+"$BIN/ssm_logtool" dump "$work/fake.lcm" \
+  | python3 "$SRC/tests/integration/check_cola_b_scans.py" --hostile "$work/summary.json" \
+  || fail "the driver did not publish exactly the valid CoLa-B scans"
 echo PASS

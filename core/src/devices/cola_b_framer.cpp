@@ -56,20 +56,14 @@ void Framer::scan() {
     }
     if (f.size() < kHeaderBytes) break;  // wait for the length
     const std::uint32_t len = be32(f.substr(4));
-    // A bad header drops one marker byte only: the real marker may start
-    // right behind it (e.g. a stray 0x02 before a frame).
-    if (len < kMinPayloadBytes) {
-      ++bad_lengths_;
-      ready_.emplace_back(FrameError{"payload length " + std::to_string(len) + " below the minimum " +
-                                     std::to_string(kMinPayloadBytes)});
-      ++garbage_bytes_;
-      ++head;
-      continue;
-    }
-    if (len > kMaxPayloadBytes) {
-      ++oversized_;
-      ready_.emplace_back(FrameError{"payload length " + std::to_string(len) + " exceeds the limit " +
-                                     std::to_string(kMaxPayloadBytes)});
+    // A bad header or checksum drops one marker byte only: a real frame may
+    // start inside the bytes it claimed.
+    if (len < kMinPayloadBytes || len > kMaxPayloadBytes) {
+      const bool low = len < kMinPayloadBytes;
+      ++(low ? bad_lengths_ : oversized_);
+      ready_.emplace_back(FrameError{"payload length " + std::to_string(len) +
+                                     (low ? " below the minimum " + std::to_string(kMinPayloadBytes)
+                                          : " exceeds the limit " + std::to_string(kMaxPayloadBytes))});
       ++garbage_bytes_;
       ++head;
       continue;

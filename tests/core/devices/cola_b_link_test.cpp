@@ -6,10 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <string>
 #include <vector>
+
+#include "devices/cola_b_fixtures.hpp"
 
 #include "ssm/core/devices/cola_b.hpp"
 
@@ -18,18 +19,8 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::vector<std::string> recorded(const std::string& name) {
-  std::ifstream in(std::string(SSM_SOURCE_DIR) + "/tests/data/devices/sick/" + name);
-  EXPECT_TRUE(in.good()) << name;
-  std::vector<std::string> out;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::string bytes;
-    for (std::size_t i = 0; i + 1 < line.size(); i += 2) bytes.push_back(static_cast<char>(std::stoi(line.substr(i, 2), nullptr, 16)));
-    out.push_back(bytes);
-  }
-  return out;
-}
+using test::recorded_frames;
+using test::payload_of;
 
 std::vector<LinkEvent> drain(ScannerLink& link) {
   std::vector<LinkEvent> out;
@@ -60,7 +51,7 @@ std::string scan_frame(std::uint32_t seq, std::size_t beams = 811) {
 TEST(ColaBLink, AsksForScansOnConnectAndStopsOnRequest) {
   auto link = make_cola_b_link();
   EXPECT_EQ(link->protocol(), ScanProtocol::kColaB);
-  const auto lms111 = recorded("lms111_cola_b.hex");
+  const auto lms111 = recorded_frames("lms111_cola_b.hex");
   EXPECT_EQ(link->start(), std::vector<std::string>{lms111[2]});  // SOPAS's own sEN LMDscandata 1
   EXPECT_EQ(link->stop_request(), std::string("\x02\x02\x02\x02\x00\x00\x00\x11sEN LMDscandata \x00\x32", 26));
   EXPECT_EQ(link->device_clock_range_us(), std::int64_t{1} << 32);
@@ -68,8 +59,8 @@ TEST(ColaBLink, AsksForScansOnConnectAndStopsOnRequest) {
 
 TEST(ColaBLink, RecordedAnswersAndARefusal) {
   auto link = make_cola_b_link();
-  const auto lms111 = recorded("lms111_cola_b.hex");
-  const auto lms511 = recorded("lms511_cola_b.hex");
+  const auto lms111 = recorded_frames("lms111_cola_b.hex");
+  const auto lms511 = recorded_frames("lms511_cola_b.hex");
   link->feed(lms111[3] + lms111[5] + lms511[0]);  // sEA LMDscandata, sAN Run, sFA
   const auto evs = drain(*link);
   ASSERT_EQ(evs.size(), 3u);
@@ -87,7 +78,7 @@ TEST(ColaBLink, RecordedAnswersAndARefusal) {
 
 TEST(ColaBLink, RecordedTim781ScansByteByByte) {
   auto link = make_cola_b_link();
-  const auto tim = recorded("tim781_cola_b.hex");
+  const auto tim = recorded_frames("tim781_cola_b.hex");
   std::vector<LinkEvent> evs;
   for (const std::string& f : tim)
     for (const char c : f) {
@@ -115,8 +106,7 @@ TEST(ColaBLink, EveryMalformedKindIsCountedAndNeverAScan) {
   link->feed(scan_frame(0) + "garbage" + bad_sum + scan_frame(3) + short_len + scan_frame(4) + oversized +
              scan_frame(5) + scan_frame(6, 700));
   // A lying count: says 811, carries 700 (re-framed, so the checksum is right).
-  std::string lying = colab::encode_scan(std::get<cola::ScanTelegram>(
-      colab::parse_payload(scan_frame(7).substr(colab::kHeaderBytes, scan_frame(7).size() - colab::kHeaderBytes - 1))));
+  std::string lying = payload_of(scan_frame(7));
   lying.erase(lying.size() - 12 - 2 * 111, 2 * 111);
   link->feed(colab::frame(lying) + scan_frame(8));
   const auto evs = drain(*link);

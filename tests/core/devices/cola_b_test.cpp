@@ -5,32 +5,20 @@
 #include <gtest/gtest.h>
 
 #include <bit>
-#include <fstream>
 #include <numbers>
 #include <random>
 #include <string>
 #include <vector>
+
+#include "devices/cola_b_fixtures.hpp"
 
 namespace ssm::core::colab {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// The frames of a fixture file, in order (hex lines; '#' lines are comments).
-std::vector<std::string> recorded(const std::string& name) {
-  std::ifstream in(std::string(SSM_SOURCE_DIR) + "/tests/data/devices/sick/" + name);
-  EXPECT_TRUE(in.good()) << name;
-  std::vector<std::string> out;
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::string bytes;
-    for (std::size_t i = 0; i + 1 < line.size(); i += 2) bytes.push_back(static_cast<char>(std::stoi(line.substr(i, 2), nullptr, 16)));
-    out.push_back(bytes);
-  }
-  return out;
-}
-
-std::string payload_of(const std::string& framed) { return framed.substr(kHeaderBytes, framed.size() - kHeaderBytes - 1); }
+using test::recorded_frames;
+using test::payload_of;
 
 cola::ScanTelegram scan_ok(std::string_view payload) {
   const Parsed p = parse_payload(payload);
@@ -65,7 +53,7 @@ TEST(ColaB, KnownFramesLengthsAndChecksums) {
 
 TEST(ColaB, RequestsAreByteForByteWhatSopasSends) {
   // lms111_cola_b.hex: SetAccessMode, its answer, sEN, sEA, Run, sAN Run, SCdevicestate, sRA.
-  const auto f = recorded("lms111_cola_b.hex");
+  const auto f = recorded_frames("lms111_cola_b.hex");
   ASSERT_EQ(f.size(), 9u);
   EXPECT_EQ(frame(set_access_mode_request(3, 0xF4724744u)), f[0]);
   EXPECT_EQ(frame(scandata_request(true)), f[2]);
@@ -84,7 +72,7 @@ TEST(ColaB, RequestsAreByteForByteWhatSopasSends) {
 }
 
 TEST(ColaB, RefusalCarriesItsErrorCode) {
-  const auto f = recorded("lms511_cola_b.hex");
+  const auto f = recorded_frames("lms511_cola_b.hex");
   const Message m = message_ok(payload_of(f[0]));  // "sFA" 00 03
   EXPECT_EQ(m.kind, "sFA");
   EXPECT_EQ(error_code(m), 3);
@@ -93,7 +81,7 @@ TEST(ColaB, RefusalCarriesItsErrorCode) {
 }
 
 TEST(ColaB, RecordedLms111ScanEveryField) {
-  const auto f = recorded("lms111_cola_b.hex");
+  const auto f = recorded_frames("lms111_cola_b.hex");
   const cola::ScanTelegram t = scan_ok(payload_of(f[8]));
   // Read off the frame's hex by hand (payload offset 16 onwards).
   EXPECT_EQ(t.command, "sSN");
@@ -140,7 +128,7 @@ TEST(ColaB, RecordedLms111ScanEveryField) {
 }
 
 TEST(ColaB, RecordedTim781ScansWithRssi) {
-  const auto f = recorded("tim781_cola_b.hex");
+  const auto f = recorded_frames("tim781_cola_b.hex");
   ASSERT_EQ(f.size(), 2u);
   const cola::ScanTelegram a = scan_ok(payload_of(f[0])), b = scan_ok(payload_of(f[1]));
   EXPECT_EQ(a.scan_counter, 39236u);
@@ -162,7 +150,7 @@ TEST(ColaB, RecordedTim781ScansWithRssi) {
 }
 
 TEST(ColaB, RecordedLms511ScanWithEightBitRssi) {
-  const auto f = recorded("lms511_cola_b.hex");
+  const auto f = recorded_frames("lms511_cola_b.hex");
   const cola::ScanTelegram t = scan_ok(payload_of(f[1]));
   EXPECT_EQ(t.version, 0u);
   ASSERT_EQ(t.channels8.size(), 1u);
@@ -179,7 +167,7 @@ TEST(ColaB, RecordedLms511ScanWithEightBitRssi) {
 TEST(ColaB, EncodingARecordedScanGivesItsBytesBack) {
   // Every field is read and written at its width, or the bytes would differ.
   for (const char* file : {"lms111_cola_b.hex", "tim781_cola_b.hex", "lms511_cola_b.hex"}) {
-    const std::string wire = recorded(file).back();
+    const std::string wire = recorded_frames(file).back();
     EXPECT_EQ(frame(encode_scan(scan_ok(payload_of(wire)))), wire) << file;
   }
 }
@@ -330,7 +318,7 @@ std::vector<FrameEvent> drain(Framer& f) {
 }
 
 TEST(ColaBFramer, ByteByByteNeverActsOnAPartialFrame) {
-  const std::string wire = recorded("tim781_cola_b.hex")[0];
+  const std::string wire = recorded_frames("tim781_cola_b.hex")[0];
   Framer f;
   for (std::size_t i = 0; i + 1 < wire.size(); ++i) {
     f.feed(wire.substr(i, 1));
@@ -415,7 +403,7 @@ TEST(ColaBFramer, ResetForgetsAPartialFrameWithoutCounting) {
 TEST(ColaBFramer, FuzzRandomAndMutatedBytesNeverCrash) {
   std::mt19937_64 rng(4711);
   std::uniform_int_distribution<int> byte(0, 255);
-  const auto tim = recorded("tim781_cola_b.hex");
+  const auto tim = recorded_frames("tim781_cola_b.hex");
   const std::vector<std::string> seeds = {tim[0], frame(encode_scan(everything())), frame(run_request())};
   Framer f;
   int scans = 0, errors = 0, clean = 0;
