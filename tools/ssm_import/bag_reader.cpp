@@ -74,6 +74,8 @@ struct BagReader::Record {
 };
 
 BagReader::BagReader(std::filesystem::path file) : path_(std::move(file)) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path_, ec)) throw BagError(path_, 0, "not a regular file (or missing)");
   in_.open(path_, std::ios::binary);
   if (!in_) throw BagError(path_, 0, "cannot open");
   in_.seekg(0, std::ios::end);

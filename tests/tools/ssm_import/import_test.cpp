@@ -476,6 +476,9 @@ TEST_F(ImportTest, WrongVersionLz4AndGarbageAreRefusedClearly) {
   Bytes after_magic = build().bytes;
   std::fill(after_magic.begin() + 13, after_magic.begin() + 17, 0xff);   // header length 4 GB
   EXPECT_NE(expect_refused(write_bag(after_magic, "garbage.bag"), 13).find("garbage"), std::string::npos);
+  fs::remove(dir_ / "garbage.bag");
+  fs::create_directories(dir_ / "dir.bag");
+  EXPECT_NE(expect_refused(dir_ / "dir.bag", 0).find("not a regular file"), std::string::npos);
 }
 
 TEST_F(ImportTest, TheToolExitsTwoNamingTheFileAndLeavesNoOutput) {
