@@ -248,8 +248,11 @@ std::string Message::payload() const {
 
 std::string Message::text() const {
   std::string out = kind;
-  if (!name.empty()) out += " " + name;
-  if (!args.empty()) out += " " + hex_bytes(args);
+  for (const std::string& part : {name, hex_bytes(args)}) {
+    if (part.empty()) continue;
+    out += ' ';
+    out += part;
+  }
   return out;
 }
 
