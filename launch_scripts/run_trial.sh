@@ -50,6 +50,9 @@ while [[ $# -gt 0 ]]; do
 done
 [[ -f $scenario ]] || die "scenario '$scenario' not found"
 scenario=$(cd "$(dirname "$scenario")" && pwd)/$(basename "$scenario")
+# Config files given here are relative to the caller's directory (the runner changes to the root).
+tracker_config=${tracker_config:+$(realpath -m "$tracker_config")}
+monitor_config=${monitor_config:+$(realpath -m "$monitor_config")}
 mkdir -p "$outdir" || die "cannot create '$outdir'"
 outdir=$(cd "$outdir" && pwd)
 bin=$(cd "$bin" 2>/dev/null && pwd) || die "binary directory '$bin' not found (build first: scripts/build.sh)"
