@@ -170,6 +170,7 @@ void DriverApp::update_health(core::TimeUs now_mono) {
   health_.set("clock_resets", static_cast<double>(session_.clock_resets()));
   health_.set("garbage_bytes", static_cast<double>(sc.garbage_bytes));
   health_.set("device_errors", static_cast<double>(sc.device_errors));
+  health_.set("extra_echoes", static_cast<double>(sc.extra_echoes));  // multi-echo: echoes after the first, not used
   health_.set("expected_rate_hz", period_s > 0 ? 1.0 / period_s : 0.0);
 
   if (!session_.streaming()) {

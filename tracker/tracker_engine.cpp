@@ -111,7 +111,7 @@ void TrackerEngine::publish_tracks(ssm::track_list_t&& m, EngineOutput& out) {
 std::span<const core::ScannerLiveness> TrackerEngine::views(core::TimeUs now_us, const core::Frame* frame) const {
   for (std::size_t k = 0; k < views_.size(); ++k) {
     const int i = static_cast<int>(k);
-    views_[k] = {frame && frame->scans[k].has_value(), assembler_.silent(i, now_us), assembler_.age_s(i, now_us)};
+    views_[k] = {frame && frame->covers(k), assembler_.silent(i, now_us), assembler_.age_s(i, now_us)};
   }
   return views_;
 }

@@ -52,7 +52,8 @@ const FrameOutput& TrackerPipeline::process_occlusion(const Frame& frame) {
     std::vector<ScannerView> now, bg;
     for (std::size_t i = 0; i < n; ++i) {
       bg.push_back({&projectors_[i], &background_.scanners[i].ranges_m});
-      if (frame.scans[i]) now.push_back({&projectors_[i], &frame.scans[i]->ranges_m});
+      // The newest scan of each scanner: a slower scanner's held one counts.
+      if (const Scan* scan = frame.newest(i)) now.push_back({&projectors_[i], &scan->ranges_m});
     }
     out_.dynamic_occlusion = occluded_regions(now, cell_.protected_area, params_.occlusion, &bg);
     out_.occlusion_updated = true;

@@ -37,7 +37,7 @@ struct StatusVerdict {
 
 // One scanner as the frame assembler sees it (FrameAssembler::silent, age_s).
 struct ScannerLiveness {
-  bool in_frame = false;  // contributed to the frame being published (frame() only)
+  bool in_frame = false;  // the frame being published covers it: a new scan or a current held one (frame() only)
   bool silent = false;
   double age_s = std::numeric_limits<double>::infinity();  // since its last usable scan
 };
