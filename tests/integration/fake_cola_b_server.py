@@ -10,10 +10,11 @@ malformed count, beams) to SUMMARY.
 Usage: fake_cola_b_server.py PORT SUMMARY
 """
 import json
-import socket
 import struct
 import sys
 import time
+
+from fake_device import accept_one
 
 MARKER = b"\x02\x02\x02\x02"
 N = 811
@@ -49,14 +50,7 @@ def scan_payload(seq, values=None, count=None):
 
 def main():
     port, summary = int(sys.argv[1]), sys.argv[2]
-    srv = socket.socket()
-    srv.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-    srv.bind(("127.0.0.1", port))
-    srv.listen(1)
-    print("listening", flush=True)
-    srv.settimeout(10)
-    conn, _ = srv.accept()
-    conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+    conn = accept_one(port)
     want = frame(b"sEN LMDscandata \x01")
     req = b""
     while len(req) < len(want):

@@ -9,9 +9,10 @@ JSON summary (valid seqs, malformed count) to SUMMARY.
 Usage: fake_cola_server.py PORT SUMMARY
 """
 import json
-import socket
 import sys
 import time
+
+from fake_device import accept_one
 
 STX, ETX = b"\x02", b"\x03"
 N = 1081
@@ -39,14 +40,7 @@ def framed(b):
 
 def main():
     port, summary = int(sys.argv[1]), sys.argv[2]
-    srv = socket.socket()
-    srv.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-    srv.bind(("127.0.0.1", port))
-    srv.listen(1)
-    print("listening", flush=True)
-    srv.settimeout(10)
-    conn, _ = srv.accept()
-    conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+    conn = accept_one(port)
     req = b""
     while ETX not in req:
         chunk = conn.recv(100)

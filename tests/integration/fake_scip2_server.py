@@ -11,8 +11,9 @@ the driver closes. The encodings are written out here independently of the
 C++ codec.
 """
 import argparse
-import socket
 import time
+
+from fake_device import accept_one
 
 N = 1081
 
@@ -53,14 +54,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--port", type=int, required=True)
     args = ap.parse_args()
-    srv = socket.socket()
-    srv.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
-    srv.bind(("127.0.0.1", args.port))
-    srv.listen(1)
-    print("listening", flush=True)
-    srv.settimeout(10)
-    conn, _ = srv.accept()
-    conn.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+    conn = accept_one(args.port)
     buf = b""
     while b"MD" not in buf or not buf.endswith(b"\n"):
         chunk = conn.recv(100)
