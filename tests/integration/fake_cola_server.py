@@ -107,7 +107,6 @@ def main():
     conn.sendall(last[: len(last) // 2])
     time.sleep(0.5)
     conn.close()
-    srv.close()
     with open(summary, "w") as f:
         json.dump({"valid": valid, "malformed": malformed}, f)
     print("done", flush=True)
