@@ -162,7 +162,10 @@ TrackerConfig load_tracker_config(const std::filesystem::path& file,
     } else {
       cfg.cell = core::read_cell_section(r, file);
     }
-    if (r.has("background")) cfg.background_file = config::resolve_path(file, r.text("background"));
+    if (r.has("background")) {
+      const std::string bg = r.text("background");  // a file, or `none` (core::no_background)
+      cfg.background_file = bg == core::kNoBackground ? std::filesystem::path(bg) : config::resolve_path(file, bg);
+    }
     cfg.impl = r.text_or("impl", cfg.impl);
     if (r.has("channels")) {
       const auto c = r.child("channels");

@@ -319,6 +319,22 @@ TEST(TrackerConfig, NistConfigLoadsAndCellCanComeFromAScenario) {
   EXPECT_EQ(sc.cell.scanners[1].port, 2112);
 }
 
+// `background: none` is a word, not a file next to the config; a file there is found relative to it.
+TEST(TrackerConfig, BackgroundNoneStaysAWordAndAFileIsResolvedNextToTheConfig) {
+  const auto dir = test::scratch_dir("ssm_trk_bg", "cfg");
+  std::ifstream in(test::source("config/tracker/nist.yaml"));
+  std::string nist((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The shipped config's ../ paths, made absolute so the copy works from the scratch directory.
+  for (std::size_t at; (at = nist.find("../")) != std::string::npos;) nist.replace(at, 3, test::source("config") + "/");
+  std::ofstream(dir / "bg.yaml") << "# a background\n";
+  std::ofstream(dir / "none") << "# not what `none` means\n";
+  for (const std::string value : {"none", "bg.yaml"}) {
+    std::ofstream(dir / "tracker.yaml") << nist << "background: " << value << "\n";
+    const auto cfg = tracker::load_tracker_config(dir / "tracker.yaml");
+    EXPECT_EQ(cfg.background_file, value == "none" ? std::filesystem::path("none") : dir / "bg.yaml") << value;
+  }
+}
+
 TEST(TrackerConfig, EveryProblemIsListedByKeyPath) {
   const auto file = std::filesystem::temp_directory_path() / ("ssm_trk_cfg_" + std::to_string(getpid()) + ".yaml");
   {

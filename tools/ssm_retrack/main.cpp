@@ -30,7 +30,9 @@ int main(int argc, char** argv) {
   app.add_option("--tracks-channel", tracks, "channel of the new track lists")->capture_default_str();
   app.add_option("--occlusion-channel", occlusion, "channel of the new occlusion maps")->capture_default_str();
   app.add_option("--background", background,
-                 "background file; without it the background is recorded from the log's first scans");
+                 "background file, or 'none' (every echo inside the protected area is foreground: a cell that "
+                 "cannot be recorded empty, a moving base); without it the background is recorded from the "
+                 "log's first scans");
   app.add_option("--background-frames", frames,
                  "scans per scanner recorded from the start of the log when no --background is given "
                  "(the cell must be empty then)")

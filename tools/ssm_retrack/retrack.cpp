@@ -109,7 +109,10 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
   logger::LogStream log(opt.log);
   const auto bg0 = Clock::now();
   core::Background bg;
-  if (!opt.background_file.empty()) {
+  if (opt.background_file == core::kNoBackground) {
+    bg = core::no_background(cfg.cell);
+    st.background_source = "none (every echo inside the protected area is foreground)";
+  } else if (!opt.background_file.empty()) {
     bg = tracker::load_matching_background(opt.background_file, cfg.cell);
     st.background_source = "from file " + opt.background_file.string();
   } else {

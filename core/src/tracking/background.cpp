@@ -61,6 +61,12 @@ int BackgroundRecorder::min_frames() const {
 
 Background BackgroundRecorder::result() const { return {min_frames(), bg_}; }
 
+Background no_background(const CellConfig& cell) {
+  Background bg = BackgroundRecorder(cell).result();
+  bg.none = true;
+  return bg;
+}
+
 void save_background(const Background& bg, const std::filesystem::path& file) {
   YAML::Emitter e;
   e << YAML::BeginMap << YAML::Key << "background" << YAML::Value << YAML::BeginMap;

@@ -16,6 +16,7 @@ TrackerPipeline::TrackerPipeline(const CellConfig& cell, const Background& backg
     projectors_.emplace_back(s);
   }
   background_.frames = background.frames;
+  background_.none = background.none;
   for (std::size_t i = 0; i < projectors_.size(); ++i)
     views.push_back({&projectors_[i], &background_.scanners[i].ranges_m});
   static_occlusion_ = occluded_regions(views, cell_.protected_area, params_.occlusion);
@@ -36,6 +37,10 @@ const FrameOutput& TrackerPipeline::process_tracks(const Frame& frame) {
                        params_.background_tolerance_m, params_.legs.leg_radius_m,
                        static_cast<int>(i), fg_);
   }
+  // Without a background the static cell is foreground too: only what is
+  // inside the protected area can be a person to track.
+  if (background_.none)
+    std::erase_if(fg_.points, [&](const ForegroundPoint& p) { return !contains(cell_.protected_area, p.p); });
   out_.foreground_points = static_cast<int>(fg_.points.size());
   clusterer_->cluster(fg_, clusters_);
   out_.legs = clusters_to_legs(fg_, clusters_, params_.legs);

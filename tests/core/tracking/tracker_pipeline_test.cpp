@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 
 #include "ssm/core/base/config.hpp"
@@ -194,4 +195,42 @@ TEST_F(Run, StaticAndDynamicOcclusion) {
   for (const auto& poly : out.dynamic_occlusion) between = between || contains(poly, {0.0, 0.0});
   EXPECT_TRUE(between);
   for (const auto& poly : out.dynamic_occlusion) EXPECT_FALSE(contains(poly, {0.0, -1.5}));
+}
+
+// --background none: every echo is foreground, and only the foreground inside
+// the protected area is kept. The NIST cell's area cut down to
+// x in [-2, 0.5], y in [-1.5, 1.2]: the columns (x = +-2.5) and the conveyor
+// legs (y >= 1.5) lie outside it, the person at (-1, 0.5) inside.
+TEST(NoBackground, OnlyTheForegroundInsideTheProtectedAreaIsKeptAndAPersonThereIsTracked) {
+  CellConfig cell = ssm::test::nist_cell();
+  cell.protected_area = {{-2.0, -1.5}, {0.5, -1.5}, {0.5, 1.2}, {-2.0, 1.2}};
+  const Background none = no_background(cell);
+  ASSERT_TRUE(none.none);
+  ASSERT_EQ(none.frames, 0);
+  ASSERT_EQ(none.scanners.size(), cell.scanners.size());
+  for (std::size_t i = 0; i < cell.scanners.size(); ++i) {
+    EXPECT_EQ(none.scanners[i].beam_count, cell.scanners[i].beam_count());
+    EXPECT_EQ(std::count(none.scanners[i].ranges_m.begin(), none.scanners[i].ranges_m.end(), 0.0f),
+              cell.scanners[i].beam_count());   // no echo on any beam
+  }
+  PipelineParams params;
+  params.occlusion_every_n_frames = 0;
+  TrackerPipeline pipe(cell, none, params, core_clusterers().create("legs", params.cluster));
+  // The empty cell: its columns and conveyor are echoes, all outside the area.
+  EXPECT_EQ(pipe.process(ssm::test::synth_frame(cell, SynthScene{}, kT0)).foreground_points, 0);
+  // The same frame with a background that merely never saw an echo (not `none`):
+  // the static cell is foreground, which is what the area filter removes.
+  Background never_seen = none;
+  never_seen.none = false;
+  TrackerPipeline unfiltered(cell, never_seen, params, core_clusterers().create("legs", params.cluster));
+  EXPECT_GT(unfiltered.process(ssm::test::synth_frame(cell, SynthScene{}, kT0)).foreground_points, 20);
+  // A person inside the area is found and tracked.
+  for (int k = 1; k <= 15; ++k) pipe.process(ssm::test::synth_frame(cell, person({-1.0, 0.5}), kT0 + k * kDt));
+  int confirmed = 0;
+  for (const auto& t : pipe.tracks()) {
+    if (t.state == TrackState::tentative) continue;
+    ++confirmed;
+    EXPECT_LT(distance(t.kf.position(), Point2{-1.0, 0.5}), 0.1);
+  }
+  EXPECT_EQ(confirmed, 1);
 }

@@ -35,6 +35,11 @@ struct ScannerBackground {
 struct Background {
   int frames = 0;
   std::vector<ScannerBackground> scanners;
+  // No recorded background (`--background none`, for a cell that cannot be
+  // recorded empty, or recorded data from a moving base): every beam counts
+  // as never having had an echo, so every echo is foreground, and the
+  // pipeline keeps only the foreground inside the cell's protected area.
+  bool none = false;
   const ScannerBackground* find(const std::string& id) const;
 };
 
@@ -53,6 +58,12 @@ class BackgroundRecorder {
   std::vector<ScannerBackground> bg_;
   std::vector<int> frames_;
 };
+
+// The background of `--background none` (see Background::none): the cell's
+// geometry, no echo on any beam.
+Background no_background(const CellConfig& cell);
+// The tracker's and ssm_retrack's `--background` value for it.
+inline constexpr const char* kNoBackground = "none";
 
 void save_background(const Background& bg, const std::filesystem::path& file);
 // Throws config::ConfigError listing every problem (format or mismatch).
