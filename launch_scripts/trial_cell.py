@@ -119,8 +119,8 @@ def tracker_config(path, scanners):
     if not isinstance(cfg, dict):
         raise Problem(f"{path}: not a mapping")
     for key in ("cell", "background"):
-        if isinstance(cfg.get(key), str):
-            cfg[key] = relative_to(path, cfg[key])
+        if isinstance(cfg.get(key), str) and not (key == "background" and cfg[key] == "none"):
+            cfg[key] = relative_to(path, cfg[key])  # `background: none` is a word, not a file
     scans = cfg.setdefault("scans", {})
     if isinstance(scans.get("key_files"), list):
         scans["key_files"] = [relative_to(path, k) for k in scans["key_files"]]

@@ -77,6 +77,18 @@ class TrialCell(TempDirTest):
         self.assertEqual(cfg["cell"], os.path.join(self.dir, "cfg", "cells", "c.yaml"))
         self.assertEqual(cfg["signing"]["key_file"], "/abs/k.key")
 
+    def test_background_none_in_the_tracker_config_stays_a_word(self):
+        global TRACKER
+        saved = TRACKER
+        TRACKER = saved + "background: none\n"
+        try:
+            printed = self.run_it("cell:" + SCANNERS + "trial: {tracker_config: ../cfg/tracker/t.yaml, "
+                                  "monitor_config: ../mon.yaml}\n")
+        finally:
+            TRACKER = saved
+        with open(printed["TRACKER_CONFIG"]) as f:
+            self.assertEqual(yaml.safe_load(f)["background"], "none")
+
     def test_cell_path_device_profiles_and_a_driver_kept(self):
         custom = self.write("trial.yaml", "processes:\n  - {name: sim, command: ssm_sim}\n"
                                           "  - {name: driver_west, command: faked_driver}\n")
