@@ -11,14 +11,12 @@
 
 #include "ssm/core/devices/cola_a.hpp"
 
+#include "devices/link_test_util.hpp"
+
 namespace ssm::core {
 namespace {
 
-std::vector<LinkEvent> drain(ScannerLink& link) {
-  std::vector<LinkEvent> out;
-  while (auto ev = link.next()) out.push_back(std::move(*ev));
-  return out;
-}
+using ssm::test::drain;
 
 // 5 beams, 0.25 deg apart, from -0.5 deg in the scanner frame, 25 Hz.
 EmulatedGeometry geometry() {

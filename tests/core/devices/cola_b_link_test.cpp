@@ -14,6 +14,8 @@
 
 #include "ssm/core/devices/cola_b.hpp"
 
+#include "devices/link_test_util.hpp"
+
 namespace ssm::core {
 namespace {
 
@@ -22,11 +24,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 using test::recorded_frames;
 using test::payload_of;
 
-std::vector<LinkEvent> drain(ScannerLink& link) {
-  std::vector<LinkEvent> out;
-  while (auto ev = link.next()) out.push_back(std::move(*ev));
-  return out;
-}
+using ssm::test::drain;
 
 template <typename T>
 int count_of(const std::vector<LinkEvent>& evs) {

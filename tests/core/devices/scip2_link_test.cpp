@@ -12,6 +12,8 @@
 #include "ssm/core/devices/scanner_session.hpp"
 #include "ssm/core/devices/scip2.hpp"
 
+#include "devices/link_test_util.hpp"
+
 namespace ssm::core {
 namespace {
 
@@ -42,11 +44,7 @@ EmulatedScan scan_at(std::uint64_t device_scan_us, int beams = 1081) {
   return s;
 }
 
-std::vector<LinkEvent> drain(ScannerLink& link) {
-  std::vector<LinkEvent> out;
-  while (auto ev = link.next()) out.push_back(std::move(*ev));
-  return out;
-}
+using ssm::test::drain;
 template <typename T>
 std::vector<T> of(const std::vector<LinkEvent>& evs) {
   return test::actions_of<T>(evs);
