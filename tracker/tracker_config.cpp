@@ -153,7 +153,7 @@ core::PipelineParams read_pipeline_params(const config::Reader& r) {
       // The walker's gait (core/tracking/gait.hpp, tracker/README.md "Person tracks").
       const auto g = t.child("gait");
       g.reject_unknown({"still_m", "min_speed_m_s", "min_swing_s", "gait_still_s", "gait_memory_s", "meas_var_m2",
-                        "swing_speed_factor"});
+                        "swing_speed_factor", "landing_ahead_m"});
       auto& gp = tp.gait;
       gp.still_m = positive_or(g, "still_m", gp.still_m);
       gp.min_speed_m_s = positive_or(g, "min_speed_m_s", gp.min_speed_m_s);
@@ -162,6 +162,7 @@ core::PipelineParams read_pipeline_params(const config::Reader& r) {
       gp.gait_memory_s = positive_or(g, "gait_memory_s", gp.gait_memory_s);
       gp.meas_var_m2 = positive_or(g, "meas_var_m2", gp.meas_var_m2);
       gp.swing_speed_factor = positive_or(g, "swing_speed_factor", gp.swing_speed_factor);
+      gp.landing_ahead_m = non_negative_or(g, "landing_ahead_m", gp.landing_ahead_m);
       if (gp.meas_var_m2 < k.meas_var_m2)
         g.problem("meas_var_m2", "must be >= tracks.meas_var_m2 (a walker's feet tell less than a standing pair)");
     }

@@ -47,6 +47,7 @@ pipeline:
       gait_memory_s: 0.5          # ... for this long after
       meas_var_m2: 0.02           # variance of a walker's centre from its feet: (14 cm)^2
       swing_speed_factor: 2.0     # a hidden foot that lifted off swings at this x the body's speed
+      landing_ahead_m: 0.1        # a swinging foot this far ahead of the body is landing
   visibility: {body_radius_m: 0.25, occluder_margin_m: 0.35}
   occlusion: {same_range_m: 0.05, max_merge_span_rad: 0.0873, min_area_m2: 0.0001}
 # Authentication (tracker/README.md, docs/authentication.md): every scan must be

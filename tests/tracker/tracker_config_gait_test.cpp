@@ -48,6 +48,7 @@ TEST(TrackerConfigGait, TheShippedSectionLoadsItsValues) {
   EXPECT_DOUBLE_EQ(g.gait_memory_s, 0.5);
   EXPECT_DOUBLE_EQ(g.meas_var_m2, 0.02);
   EXPECT_DOUBLE_EQ(g.swing_speed_factor, 2.0);
+  EXPECT_DOUBLE_EQ(g.landing_ahead_m, 0.1);
 }
 
 TEST(TrackerConfigGait, AValueGivenIsUsed) {
@@ -60,9 +61,9 @@ TEST(TrackerConfigGait, AValueGivenIsUsed) {
 
 TEST(TrackerConfigGait, EveryProblemIsNamedByItsKey) {
   const std::string p = problems_of(
-      nist_with_gait("    gait: {still_m: -0.01, min_speed_m_s: 0, meas_var_m2: 0.001, stride: 2}\n"));
+      nist_with_gait("    gait: {still_m: -0.01, min_speed_m_s: 0, meas_var_m2: 0.001, landing_ahead_m: -0.1, stride: 2}\n"));
   for (const char* key : {"tracks.gait.still_m", "tracks.gait.min_speed_m_s", "tracks.gait.meas_var_m2",
-                          "tracks.gait.stride"})
+                          "tracks.gait.landing_ahead_m", "tracks.gait.stride"})
     EXPECT_NE(p.find(key), std::string::npos) << key << " not in:\n" << p;
 }
 

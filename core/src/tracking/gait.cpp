@@ -29,6 +29,11 @@ void observe_leg(GaitState& g, int k, Point2& at, TimeUs& seen_us, Point2 p, Tim
     l.landed_us = 0;
     at = p;
   }
+  // Ahead along the walking direction (a pushed mannequin's legs are beside
+  // its centre, never this far ahead).
+  const Point2 d = at - centre;
+  l.ahead = !still && moving_body &&
+            d.x_m * body.vx_m_s + d.y_m * body.vy_m_s >= params.landing_ahead_m * speed(body);
   seen_us = stamp_us;
 }
 
@@ -38,8 +43,9 @@ Point2 predicted_leg(const GaitState& g, int k, Point2 at, TimeUs seen_us, Veloc
   const LegGait& l = g.legs[k];
   const LegGait& other = g.legs[1 - k];
   double dt = us_to_s(stamp_us - seen_us);
-  if (l.landed_us != 0) {
-    if (other.landed_us <= l.landed_us) return at;   // standing
+  const TimeUs landed_us = l.landed_us != 0 ? l.landed_us : (l.ahead ? seen_us : TimeUs{0});
+  if (landed_us != 0) {
+    if (other.landed_us <= landed_us) return at;   // standing
     // The other foot landed after this one: this one lifted off then.
     dt = params.swing_speed_factor * us_to_s(stamp_us - std::max(seen_us, other.landed_us));
   }

@@ -76,6 +76,32 @@ TEST(Gait, AHiddenStandingFootLiftsOffWhenTheOtherLands) {
   EXPECT_NEAR(p.y_m, 0.1, 1e-12);
 }
 
+TEST(Gait, AFootSwingingFarAheadOfTheBodyIsLanding) {
+  // Body at 1 m/s along +x. Foot 0 seen at x = 0.30 then 0.35 (5 cm on: not
+  // standing) with the centre at 0.04: 0.31 m ahead, at least landing_ahead_m
+  // (0.1 m), so it is landing. Hidden from then, it stays at 0.35 until foot 1
+  // lands after it (seen at 1.0 at 400 and 440 ms: landed at 400 ms); then it
+  // lifts off and swings on at 2 x 1 m/s: at 540 ms, 0.35 + 2 x 0.14 = 0.63.
+  Legs l;
+  const Velocity2 v{1.0, 0.0};
+  l.see(0, {0.30, 0.1}, 0, {0.0, 0.0}, v);
+  l.see(0, {0.35, 0.1}, 40, {0.04, 0.0}, v);
+  EXPECT_EQ(l.g.legs[0].landed_us, 0);
+  EXPECT_TRUE(l.g.legs[0].ahead);
+  EXPECT_EQ(predicted_leg(l.g, 0, l.at[0], l.seen[0], v, at_ms(390), GaitParams{}), (Point2{0.35, 0.1}));
+  l.see(1, {1.0, -0.1}, 400, {0.4, 0.0}, v);
+  l.see(1, {1.0, -0.1}, 440, {0.44, 0.0}, v);
+  EXPECT_EQ(l.g.legs[1].landed_us, at_ms(400));
+  EXPECT_NEAR(predicted_leg(l.g, 0, l.at[0], l.seen[0], v, at_ms(540), GaitParams{}).x_m, 0.63, 1e-9);
+  // A swinging foot 5 cm ahead (mid-swing, or a mannequin's leg and the
+  // centre's noise) is not landing: it moves on with the body, 0.4 m in 0.4 s.
+  Legs m;
+  m.see(0, {0.00, 0.1}, 0, {0.0, 0.0}, v);
+  m.see(0, {0.09, 0.1}, 40, {0.04, 0.0}, v);
+  EXPECT_FALSE(m.g.legs[0].ahead);
+  EXPECT_NEAR(predicted_leg(m.g, 0, m.at[0], m.seen[0], v, at_ms(440), GaitParams{}).x_m, 0.49, 1e-9);
+}
+
 TEST(Gait, AWalkerWalksAPushedMannequinDoesNot) {
   const GaitParams params;
   const Velocity2 v{1.0, 0.0};

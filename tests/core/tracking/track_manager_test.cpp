@@ -329,3 +329,29 @@ TEST(TrackManager, AWalkersGaitIsRecognisedAPushedMannequinsIsNot) {
   EXPECT_LT(distance(walker.tracks()[0].kf.position(), w.centre(2.0)), 0.05);
   EXPECT_LT(distance(mannequin.tracks()[0].kf.position(), Point2{-1.0, 2.0}), 0.05);
 }
+
+TEST(TrackManager, AFootHiddenAsItLandsStaysWhereItLanded) {
+  // The inner foot of a walker beside another is hidden from both scanners
+  // (tracker/README.md, "Gait"). 1.2 m/s, 0.6 m steps (0.5 s each), 25 Hz,
+  // both feet seen until foot 1 lands at 2.5 s: it is seen once more at
+  // 2.52 s, 5 cm on from 2.48 s (so not yet known to stand) and 0.28 m ahead
+  // of the centre, then hidden. Landing there, it stands until foot 0 lands
+  // at 3.0 s, so the centre from foot 0 and it is the true one. Moved on with
+  // the body's speed instead, it would run ahead of foot 0's swing, the
+  // centre with it, and the speed would follow (before 2.96 s, 1.6 m/s and
+  // more than 0.2 m off, growing).
+  TrackManager tm(TrackParams{});
+  const Walker w{{-3, 0}, {1.2, 0}, 0.6};
+  for (int k = 0; k <= 63; ++k) tm.update(legs_of(w.feet(k * 0.04)), at_s(k * 0.04));
+  ASSERT_EQ(tm.tracks().size(), 1u);
+  const int id = tm.tracks()[0].id;
+  for (int k = 64; k < 75; ++k) {   // 2.56 s to 2.96 s: foot 0 swings past the hidden one
+    const double t = k * 0.04;
+    tm.update({{w.feet(t)[0], 0.1, 8}}, at_s(t));
+    ASSERT_EQ(tm.tracks().size(), 1u) << k;
+    const Track& tr = tm.tracks()[0];
+    EXPECT_EQ(tr.id, id);
+    EXPECT_LT(distance(tr.kf.position(), w.centre(t)), 0.06) << k;
+    EXPECT_NEAR(tr.kf.velocity().vx_m_s, 1.2, 0.25) << k;
+  }
+}

@@ -23,6 +23,7 @@ struct GaitParams {
   double gait_memory_s = 0.5;     // ... for this long after
   double meas_var_m2 = 0.02;      // variance of a centre from a walker's feet ((14 cm)^2)
   double swing_speed_factor = 2.0;  // a hidden foot that lifted off swings at this x the body's speed
+  double landing_ahead_m = 0.1;   // a swinging foot this far ahead of a moving body is landing
 };
 
 // One leg's gait record (its position and when it was last seen are kept
@@ -31,6 +32,7 @@ struct LegGait {
   TimeUs landed_us = 0;      // first seen standing in this stance (0: swinging or unknown)
   TimeUs still_us = 0;       // last seen standing
   TimeUs lifted_us = 0;      // last lift-off (0: none seen)
+  bool ahead = false;        // last seen swinging landing_ahead_m ahead of a moving body: landing
 };
 
 struct GaitState {
@@ -52,8 +54,12 @@ void observe_leg(GaitState& g, int k, Point2& at, TimeUs& seen_us, Point2 p, Tim
 // Where leg k, last seen at `at` at `seen_us`, should be now: a standing leg
 // stays, until the other foot lands after it (the feet alternate: it lifts
 // off then and swings on at swing_speed_factor x the body's velocity, the
-// mean speed of a swing in a symmetric gait); a swinging one moves on with the
-// body.
+// mean speed of a swing in a symmetric gait). A swinging one last seen
+// landing_ahead_m or more ahead of the body is landing there and stands from
+// then on, by the same rule: a walker's foot swings that far ahead only to
+// land, and moving it on with the body would feed the track's own speed back
+// into the centre measured from it (the inner foot of a walker whom another
+// walker hides). Any other swinging one moves on with the body.
 Point2 predicted_leg(const GaitState& g, int k, Point2 at, TimeUs seen_us, Velocity2 body, TimeUs stamp_us,
                      const GaitParams& params);
 
