@@ -1,5 +1,5 @@
 // walker_eval SCENARIO [--impl legs|pcl] [--per-scan] [--config FILE]
-// [--phase-report] [--accel-var|--meas-var|--gait-var|--gait-min-speed|--still-m X]: the
+// [--seed N] [--phase-report] [--accel-var|--meas-var|--gait-var|--gait-min-speed|--still-m X]: the
 // shared pipeline on a scenario's ray-cast scans (the scanners' noise and
 // dropout, as ssm_sim and scenario_log), scored against the scenario's truth
 // with the MOT metrics of track_compare (core/evaluation/track_metrics), in
@@ -10,7 +10,9 @@
 // from 25 noisy scans of the empty cell per scanner. --phase-report first
 // prints the centre error by gait phase (read from the truth's feet) and by
 // the legs each track measured, beside the error of the true feet's mean; the
-// overrides tune the person layer without editing a config. Prints one line:
+// overrides tune the person layer without editing a config. --seed replaces
+// the scenario's noise seed: the same people, another noise realisation (a
+// margin that holds on one realisation only is no margin). Prints one line:
 //   scenario impl mode frames MOTA MOTP IDF1 IDSW FP FN lag_events longest_lag_s
 #include <cstdio>
 #include <algorithm>
@@ -111,6 +113,7 @@ int main(int argc, char** argv) {
   std::string config_file = std::string(SSM_SOURCE_DIR) + "/config/tracker/nist.yaml";
   bool per_scan = false, verbose = false, phase_report = false;
   double accel_var = -1, meas_var = -1, gait_var = -1, gait_min_speed = -1, still_m = -1;
+  long long seed = -1;
   app.add_option("SCENARIO", scenario_file, "scenario file")->required()->check(CLI::ExistingFile);
   app.add_option("--impl", impl, "legs or pcl")->capture_default_str();
   app.add_option("--config", config_file, "tracker config (its pipeline section)")->capture_default_str();
@@ -118,6 +121,7 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbose, "print each track's birth and death with the truth then");
   app.add_flag("--phase-report", phase_report,
                "also print the centre error by gait phase (from the truth's feet) and by legs measured");
+  app.add_option("--seed", seed, "override the scenario's noise seed")->check(CLI::NonNegativeNumber);
   app.add_option("--accel-var", accel_var, "override tracks.accel_var_m2_s4");
   app.add_option("--meas-var", meas_var, "override tracks.meas_var_m2");
   app.add_option("--gait-var", gait_var, "override tracks.gait.meas_var_m2 (a walker's centre)");
@@ -125,7 +129,8 @@ int main(int argc, char** argv) {
   app.add_option("--still-m", still_m, "override tracks.gait.still_m");
   CLI11_PARSE(app, argc, argv);
   try {
-    const core::Scenario sc = core::load_scenario(scenario_file);
+    core::Scenario sc = core::load_scenario(scenario_file);
+    if (seed >= 0) sc.seed = static_cast<decltype(sc.seed)>(seed);
 #ifndef WALKER_EVAL_CORE_ONLY
     tracker::TrackerConfig cfg = tracker::load_tracker_config(config_file, scenario_file);
     const auto registry = tracker::tracker_implementations();

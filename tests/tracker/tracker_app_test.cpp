@@ -332,10 +332,7 @@ TEST(TrackerConfig, NistConfigLoadsAndCellCanComeFromAScenario) {
 // `background: none` is a word, not a file next to the config; a file there is found relative to it.
 TEST(TrackerConfig, BackgroundNoneStaysAWordAndAFileIsResolvedNextToTheConfig) {
   const auto dir = test::scratch_dir("ssm_trk_bg", "cfg");
-  std::ifstream in(test::source("config/tracker/nist.yaml"));
-  std::string nist((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // The shipped config's ../ paths, made absolute so the copy works from the scratch directory.
-  for (std::size_t at; (at = nist.find("../")) != std::string::npos;) nist.replace(at, 3, test::source("config") + "/");
+  const std::string nist = test::nist_yaml_text();
   std::ofstream(dir / "bg.yaml") << "# a background\n";
   std::ofstream(dir / "none") << "# not what `none` means\n";
   for (const std::string value : {"none", "bg.yaml"}) {

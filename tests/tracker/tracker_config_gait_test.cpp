@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <iterator>
 #include <string>
 
 #include "ssm/core/base/config.hpp"
@@ -16,9 +15,7 @@ using namespace ssm;
 
 // The shipped nist.yaml with absolute paths and its gait section replaced by `gait`.
 std::string nist_with_gait(const std::string& gait) {
-  std::ifstream in(test::source("config/tracker/nist.yaml"));
-  std::string nist((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (std::size_t at; (at = nist.find("../")) != std::string::npos;) nist.replace(at, 3, test::source("config") + "/");
+  const std::string nist = test::nist_yaml_text();
   const std::size_t from = nist.find("    gait:");
   const std::size_t to = nist.find("  visibility:", from);
   EXPECT_NE(from, std::string::npos);

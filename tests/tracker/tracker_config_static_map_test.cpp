@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <iterator>
 #include <string>
 
 #include "ssm/core/base/config.hpp"
@@ -16,9 +15,7 @@ using namespace ssm;
 
 // The shipped nist.yaml with absolute paths, and without its static_map section.
 std::string nist_without_static_map() {
-  std::ifstream in(test::source("config/tracker/nist.yaml"));
-  std::string nist((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  for (std::size_t at; (at = nist.find("../")) != std::string::npos;) nist.replace(at, 3, test::source("config") + "/");
+  const std::string nist = test::nist_yaml_text();
   const std::size_t cut = nist.find("\nstatic_map:");
   EXPECT_NE(cut, std::string::npos);
   const std::size_t comment = nist.rfind("\n# The static map", cut);

@@ -6,6 +6,8 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 
@@ -28,6 +30,15 @@ inline std::filesystem::path scratch_dir(const std::string& prefix, const std::s
 }
 
 inline std::string source(const std::string& rel) { return std::string(SSM_SOURCE_DIR) + "/" + rel; }
+
+// The text of the shipped config/tracker/nist.yaml with its ../ paths made
+// absolute, so an edited copy works from a scratch directory.
+inline std::string nist_yaml_text() {
+  std::ifstream in(source("config/tracker/nist.yaml"));
+  std::string nist((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (std::size_t at; (at = nist.find("../")) != std::string::npos;) nist.replace(at, 3, source("config") + "/");
+  return nist;
+}
 
 inline tracker::TrackerConfig nist_config() {
   return tracker::load_tracker_config(source("config/tracker/nist.yaml"));
