@@ -117,7 +117,8 @@ BridgeConfig read_bridge_config(const YAML::Node& root, const std::filesystem::p
   if (r.has("ur")) {
     const config::Reader u = r.child("ur");
     u.reject_unknown({"dashboard_port", "frequency_hz", "programmed_speed_m_s", "min_slider_fraction",
-                      "data_timeout_s", "dashboard_timeout_s", "stop_reaction_s", "model_tolerance"});
+                      "slider_refresh_hz", "data_timeout_s", "dashboard_timeout_s", "stop_reaction_s",
+                      "model_tolerance"});
     const long long port = u.integer("dashboard_port");
     if (u.has("dashboard_port")) u.require_range("dashboard_port", static_cast<double>(port), 1, 65535);
     cfg.ur.dashboard_port = static_cast<int>(port);
@@ -127,6 +128,8 @@ BridgeConfig read_bridge_config(const YAML::Node& root, const std::filesystem::p
     if (u.has("programmed_speed_m_s")) u.require_range("programmed_speed_m_s", cfg.ur.programmed_speed_m_s, 0.001, 5.0);
     cfg.ur.min_slider_fraction = u.number_or("min_slider_fraction", 0.01);
     u.require_range("min_slider_fraction", cfg.ur.min_slider_fraction, 0.001, 0.5);
+    cfg.ur.slider_refresh_hz = u.number_or("slider_refresh_hz", 25.0);
+    u.require_range("slider_refresh_hz", cfg.ur.slider_refresh_hz, 0.0, 500.0);
     cfg.ur.data_timeout_us = seconds(u, "data_timeout_s", 0.1, 0.005, 10.0);
     cfg.ur.dashboard_timeout_us = seconds(u, "dashboard_timeout_s", 1.0, 0.01, 60.0);
     cfg.ur.stop_reaction_us = seconds(u, "stop_reaction_s", 0.5, 0.01, 10.0);
@@ -248,6 +251,7 @@ core::UrSessionConfig ur_session_config(const BridgeConfig& cfg) {
   s.frequency_hz = cfg.ur.frequency_hz;
   s.programmed_speed_m_s = cfg.ur.programmed_speed_m_s;
   s.min_slider_fraction = cfg.ur.min_slider_fraction;
+  s.slider_refresh_us = cfg.ur.slider_refresh_hz > 0.0 ? core::s_to_us(1.0 / cfg.ur.slider_refresh_hz) : 0;
   s.data_timeout_us = cfg.ur.data_timeout_us;
   s.connect_timeout_us = cfg.controller_timeout_us;
   s.dashboard_timeout_us = cfg.ur.dashboard_timeout_us;

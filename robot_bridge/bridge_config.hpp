@@ -43,6 +43,7 @@ struct UrConfig {
   double frequency_hz = 0.0;          // required: 125 (CB3) or 500 (e-Series)
   double programmed_speed_m_s = 0.0;  // required: the program's TCP speed at slider 1
   double min_slider_fraction = 0.01;
+  double slider_refresh_hz = 25.0;    // the slider written again at least this often (0: on change only)
   core::DurationUs data_timeout_us = 100'000;
   core::DurationUs dashboard_timeout_us = 1'000'000;
   core::DurationUs stop_reaction_us = 500'000;

@@ -16,6 +16,7 @@ robot_bridge:
     frequency_hz: 500                   # e-Series; 125 on a CB3
     programmed_speed_m_s: 0.25          # the program's TCP speed at slider 100 % (RTDE does not report it)
     min_slider_fraction: 0.01           # STOP's slider (never 0)
+    slider_refresh_hz: 25               # the slider written again this often when unchanged (a program's rtde_set_watchdog on it must be slower)
     data_timeout_s: 0.1
     dashboard_timeout_s: 1.0
     stop_reaction_s: 0.5

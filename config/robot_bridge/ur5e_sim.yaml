@@ -12,6 +12,7 @@ robot_bridge:
     frequency_hz: 125                   # data packages at 125 Hz (every 4th cycle of the 500 Hz e-Series controller): enough for a 0.1 s data timeout, a quarter of the load on a shared machine
     programmed_speed_m_s: 1.0           # the scenarios' program.tcp_speed_m_s: SLOW's slider = limit / 1.0
     min_slider_fraction: 0.01           # STOP's slider (never 0: a protective stop follows 0 -> non-zero)
+    slider_refresh_hz: 25               # the slider again when unchanged, for a program's slider watchdog
     data_timeout_s: 0.1
     stop_reaction_s: 0.5
   signing: {sender: robot_bridge, key_file: ../keys/demo_cell.key}          # ROBOT_STATE, ROBOT_CIRCLES

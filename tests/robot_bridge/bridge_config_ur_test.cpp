@@ -39,7 +39,9 @@ TEST(BridgeConfigUr, ShippedUrConfigLoads) {
   EXPECT_EQ(cfg.ur.programmed_speed_m_s, 0.25);
   EXPECT_EQ(cfg.ur.min_slider_fraction, 0.01);
   EXPECT_EQ(cfg.ur.stop_reaction_us, 500'000);
+  EXPECT_EQ(cfg.ur.slider_refresh_hz, 25.0);
   const core::UrSessionConfig s = ur_session_config(cfg);
+  EXPECT_EQ(s.slider_refresh_us, 40'000);   // 1 / 25 Hz
   EXPECT_EQ(s.dashboard_endpoint, "192.168.0.10:29999");
   EXPECT_EQ(s.connect_timeout_us, 1'000'000);
   EXPECT_EQ(s.model.dof(), 6);
@@ -67,9 +69,9 @@ TEST(BridgeConfigUr, UrKeysAreValidatedByKey) {
   EXPECT_NE(errors_of("robot_bridge:\n  backend: ur-rtde\n" + kCommon).find("robot_bridge.ur"), std::string::npos);
   const std::string e = errors_of("robot_bridge:\n  backend: ur-rtde\n" + kCommon +
                                   "  ur: {frequency_hz: 900, programmed_speed_m_s: 0, min_slider_fraction: 0, "
-                                  "colour: red}\n");
+                                  "slider_refresh_hz: -1, colour: red}\n");
   for (const char* key : {"ur.dashboard_port", "ur.frequency_hz", "ur.programmed_speed_m_s", "ur.min_slider_fraction",
-                          "ur.colour"})
+                          "ur.slider_refresh_hz", "ur.colour"})
     EXPECT_NE(e.find(key), std::string::npos) << key << " in: " << e;
   EXPECT_NE(errors_of("robot_bridge:\n  backend: robot\n" + kCommon).find("neither line nor ur-rtde"),
             std::string::npos);

@@ -53,20 +53,9 @@ ControllerSession::ControllerSession(ControllerSessionConfig config)
       backoff_(cfg_.reconnect_min_us, cfg_.reconnect_max_us),
       acks_(cfg_.ack_timeout_us) {}
 
-std::uint64_t ControllerSession::counter(std::string_view name) const {
-  const auto it = counters_.find(name);
-  return it == counters_.end() ? 0 : it->second;
-}
-
 std::optional<DurationUs> ControllerSession::controller_offset_us() const {
   if (!controller_clock_.initialized()) return std::nullopt;
   return controller_clock_.offset_us();
-}
-
-void ControllerSession::count(std::string_view name, std::uint64_t n) {
-  auto it = counters_.find(name);
-  if (it == counters_.end()) it = counters_.emplace(std::string(name), 0).first;
-  it->second += n;
 }
 
 void ControllerSession::log(LogLevel level, std::string key, std::string text) {

@@ -52,15 +52,6 @@ UrSession::UrSession(UrSessionConfig config) : cfg_(std::move(config)) {
   recompute_fault(0);
 }
 
-std::uint64_t UrSession::counter(std::string_view name) const {
-  const auto it = counters_.find(name);
-  return it == counters_.end() ? 0 : it->second;
-}
-void UrSession::count(std::string_view name, std::uint64_t n) {
-  auto it = counters_.find(name);
-  if (it == counters_.end()) it = counters_.emplace(std::string(name), 0).first;
-  it->second += n;
-}
 void UrSession::log(LogLevel level, std::string key, std::string text) {
   out_.push_back(Log{level, std::move(key), std::move(text)});
 }
@@ -106,6 +97,8 @@ std::optional<TimeUs> UrSession::next_deadline_us() const {
     if (k->link == Link::kConnecting || k->link == Link::kHandshake) at(k->started_mono + cfg_.connect_timeout_us + 1);
   }
   if (rtde_.link == Link::kReady && last_data_mono_) at(*last_data_mono_ + cfg_.data_timeout_us + 1);
+  if (rtde_.link == Link::kReady && sent_slider_ && cfg_.slider_refresh_us > 0)
+    at(sent_slider_mono_ + cfg_.slider_refresh_us);
   if (in_flight_) at(in_flight_since_mono_ + cfg_.dashboard_timeout_us + 1);
   if (stop_since_mono_ && data_fault_.empty()) at(*stop_since_mono_ + cfg_.stop_reaction_us + 1);
   return t;
@@ -503,14 +496,17 @@ void UrSession::apply(TimeUs now) {
   const double slider = stop || paused_by_us_
                             ? cfg_.min_slider_fraction
                             : slider_fraction_for(command_, cfg_.programmed_speed_m_s, cfg_.min_slider_fraction);
-  if (sent_slider_ && *sent_slider_ == slider) return;
+  const bool same = sent_slider_ && *sent_slider_ == slider;
+  const bool refresh_due = cfg_.slider_refresh_us > 0 && now - sent_slider_mono_ >= cfg_.slider_refresh_us;
+  if (same && !refresh_due) return;
   auto d = rtde::encode_data(inputs_, ur::to_values(ur::SliderCommand{1, slider}));
   if (const auto* why = std::get_if<std::string>(&d)) {  // cannot happen with a checked recipe
     log(LogLevel::kError, "slider", "cannot encode the slider: " + *why);
     return;
   }
   sent_slider_ = slider;
-  count("slider_updates");
+  sent_slider_mono_ = now;
+  count(same ? "slider_refreshes" : "slider_updates");
   rtde_send(std::get<rtde::DataPackage>(d), "slider " + fmt(slider));
 }
 

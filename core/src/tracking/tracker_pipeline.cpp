@@ -1,6 +1,8 @@
 #include "ssm/core/tracking/tracker_pipeline.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "ssm/core/base/config.hpp"
 #include "ssm/core/tracking/ego_motion.hpp"
@@ -133,13 +135,15 @@ const FrameOutput& TrackerPipeline::process_tracks(const Frame& frame, std::opti
     // A leg out of every track's reach would start a track: only where the
     // map allows births (birth_max_log_odds).
     const double reach = params_.tracks.gate_distance_m;
+    std::vector<Point2> predicted;   // each track at this frame's stamp
+    predicted.reserve(tracks_.tracks().size());
+    for (const Track& t : tracks_.tracks()) {
+      const double dt_s = frame.stamp_us > t.checked_us ? us_to_s(frame.stamp_us - t.checked_us) : 0.0;
+      const Velocity2 v = t.kf.velocity();
+      predicted.push_back(t.kf.position() + Point2{v.vx_m_s * dt_s, v.vy_m_s * dt_s});
+    }
     const auto reached = [&](Point2 p) {
-      for (const Track& t : tracks_.tracks()) {
-        const double dt_s = frame.stamp_us > t.checked_us ? us_to_s(frame.stamp_us - t.checked_us) : 0.0;
-        const Point2 predicted = t.kf.position() + dt_s * Point2{t.kf.x()(2), t.kf.x()(3)};
-        if (distance(predicted, p) <= reach) return true;
-      }
-      return false;
+      return std::any_of(predicted.begin(), predicted.end(), [&](Point2 c) { return distance(c, p) <= reach; });
     };
     const std::size_t before = out_.legs.size();
     std::erase_if(out_.legs, [&](const Leg& l) {

@@ -448,5 +448,38 @@ TEST(UrSession, BadPackagesAreCountedNotFatalWhileStreaming) {
   EXPECT_EQ(r.s.link(S::Conn::kRtde), S::Link::kWaiting);
 }
 
+TEST(UrSession, TheSliderIsWrittenAgainAtTheRefreshPeriodWhileItStaysTheSame) {
+  // A program guarding its slider with rtde_set_watchdog pauses when no input
+  // comes for the watchdog's period. Refresh every 40 ms (25 Hz): STOP's 0.01
+  // again 40 ms after it was written, not at 39 ms; the session's next
+  // deadline says when; the repeats count apart from the changes.
+  UrSessionConfig c = Rig::make_cfg();
+  c.slider_refresh_us = 40'000;
+  Rig r(c);
+  r.bring_up();
+  EXPECT_EQ(r.sliders(), std::vector<double>{0.01});
+  const TimeUs written = r.now;
+  const auto updates = r.s.counter("slider_updates");
+  ASSERT_TRUE(r.s.next_deadline_us());
+  EXPECT_EQ(*r.s.next_deadline_us(), written + 40'000);
+  r.now = written + 39'000;
+  r.tick();
+  EXPECT_TRUE(r.sliders().empty());
+  r.now = written + 40'000;
+  r.tick();
+  EXPECT_EQ(r.sliders(), std::vector<double>{0.01});
+  EXPECT_EQ(*r.s.next_deadline_us(), written + 80'000);
+  EXPECT_EQ(r.s.counter("slider_refreshes"), 1u);
+  EXPECT_EQ(r.s.counter("slider_updates"), updates);
+  // Without a refresh period (the default) the same slider is written once.
+  Rig once;
+  once.bring_up();
+  once.sliders();
+  once.now += 500'000;
+  once.tick();
+  EXPECT_TRUE(once.sliders().empty());
+  EXPECT_EQ(once.s.counter("slider_refreshes"), 0u);
+}
+
 }  // namespace
 }  // namespace ssm::core

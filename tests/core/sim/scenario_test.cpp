@@ -265,7 +265,9 @@ TEST(Scenario, ShippedUr5eScenarios) {
     EXPECT_EQ(fs::weakly_canonical(s.robot.model_file), ur5e) << name;
     EXPECT_EQ(s.robot.arm.waypoints.size(), 6u) << name;
     EXPECT_EQ(s.cell.name, "ur5e_cell") << name;
-    EXPECT_DOUBLE_EQ(s.robot.ur.slider_watchdog_hz, 0.0) << name;  // robot_bridge sends the slider on change only
+    // No slider watchdog: the bridge does not play a program it did not pause,
+    // so one watchdog pause (a stalled shared machine) would end the trial's motion.
+    EXPECT_DOUBLE_EQ(s.robot.ur.slider_watchdog_hz, 0.0) << name;
     EXPECT_TRUE(s.robot.ur.start_playing) << name;  // the bridge pauses it when it connects
     ASSERT_EQ(s.humans.size(), 1u) << name;
     // The person comes within 1 m of the arm's base three times.

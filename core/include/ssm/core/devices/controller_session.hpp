@@ -25,6 +25,7 @@
 #include "ssm/core/base/backoff.hpp"
 #include "ssm/core/base/clock_offset.hpp"
 #include "ssm/core/base/line_splitter.hpp"
+#include "ssm/core/base/named_counters.hpp"
 #include "ssm/core/base/time.hpp"
 #include "ssm/core/devices/ack_tracker.hpp"
 #include "ssm/core/devices/robot_line.hpp"
@@ -76,7 +77,7 @@ class ControllerSession {
   using Action = std::variant<Connect, SendLine, Disconnect, PublishState, RequireFreshCommand, Log>;
   using Actions = std::vector<Action>;
   // HEALTH counter name -> count (only names counted at least once).
-  using Counters = std::map<std::string, std::uint64_t, std::less<>>;
+  using Counters = NamedCounters;
 
   explicit ControllerSession(ControllerSessionConfig config);
 
@@ -114,7 +115,7 @@ class ControllerSession {
   // The delay before the next attempt if the current one fails.
   DurationUs reconnect_delay_us() const { return backoff_.current_us(); }
   const Counters& counters() const { return counters_; }
-  std::uint64_t counter(std::string_view name) const;
+  std::uint64_t counter(std::string_view name) const { return counters_.get(name); }
   const ControllerSessionConfig& config() const { return cfg_; }
 
  private:
@@ -126,7 +127,7 @@ class ControllerSession {
   void send_command(const RobotCommand& c, TimeUs now);
   void send_line(robot_line::BridgeOp op, double limit_m_s, TimeUs now);
   void disconnect(const std::string& why, TimeUs now);
-  void count(std::string_view name, std::uint64_t n = 1);
+  void count(std::string_view name, std::uint64_t n = 1) { counters_.add(name, n); }
   void log(LogLevel level, std::string key, std::string text);
   bool connected() const { return link_ == Link::kAwaitingHello || link_ == Link::kReady; }
   Actions take() { return std::exchange(out_, {}); }

@@ -36,6 +36,7 @@
 #include "ssm/core/base/backoff.hpp"
 #include "ssm/core/base/clock_offset.hpp"
 #include "ssm/core/base/line_splitter.hpp"
+#include "ssm/core/base/named_counters.hpp"
 #include "ssm/core/base/time.hpp"
 #include "ssm/core/cell/robot_model.hpp"
 #include "ssm/core/devices/controller_session.hpp"  // HealthVerdict, describe()
@@ -54,6 +55,10 @@ struct UrSessionConfig {
   double frequency_hz = 500.0;                   // RTDE output rate: 125 (CB3) or 500 (e-Series)
   double programmed_speed_m_s = 0.0;             // the program's TCP speed at slider 1 (> 0)
   double min_slider_fraction = 0.01;             // STOP's slider value (> 0)
+  // The slider is written again, unchanged, this often (0: only on change):
+  // a program that guards its slider input with rtde_set_watchdog pauses when
+  // no input comes for its period, even while the command stays the same.
+  DurationUs slider_refresh_us = 0;
   DurationUs data_timeout_us = 100'000;          // no data package for this long -> link lost
   DurationUs connect_timeout_us = 1'000'000;     // connect and RTDE handshake
   DurationUs dashboard_timeout_us = 1'000'000;   // welcome line, each reply
@@ -99,7 +104,7 @@ class UrSession {
   };
   using Action = std::variant<Connect, Send, Close, PublishState, RequireFreshCommand, Log>;
   using Actions = std::vector<Action>;
-  using Counters = std::map<std::string, std::uint64_t, std::less<>>;
+  using Counters = NamedCounters;
 
   explicit UrSession(UrSessionConfig config);
 
@@ -127,7 +132,7 @@ class UrSession {
   double model_position_error_m() const { return model_pos_err_m_; }
   double model_speed_error_m_s() const { return model_speed_err_m_s_; }
   const Counters& counters() const { return counters_; }
-  std::uint64_t counter(std::string_view name) const;
+  std::uint64_t counter(std::string_view name) const { return counters_.get(name); }
   const UrSessionConfig& config() const { return cfg_; }
 
  private:
@@ -150,7 +155,7 @@ class UrSession {
   void latch(std::string why);
   void recompute_fault(TimeUs now);
   bool check_sample(const ur::ArmState& s);
-  void count(std::string_view name, std::uint64_t n = 1);
+  void count(std::string_view name, std::uint64_t n = 1) { counters_.add(name, n); }
   void log(LogLevel level, std::string key, std::string text);
   Connection& conn(Conn c) { return c == Conn::kRtde ? rtde_ : dash_; }
   Actions take() { return std::exchange(out_, {}); }
@@ -170,6 +175,7 @@ class UrSession {
   std::optional<TimeUs> last_data_mono_;
   std::optional<ur::ArmState> last_arm_;
   std::optional<double> sent_slider_;
+  TimeUs sent_slider_mono_ = 0;                 // when sent_slider_ was written
   std::int64_t seq_ = 0;
   std::string setup_fault_;  // IN_USE, NOT_FOUND, refused version: until the next handshake
   std::string data_fault_;   // NaN, model mismatch, moving after STOP: latched until RTDE reconnects
