@@ -164,9 +164,9 @@ double StaticMap::log_odds(Point2 p, TimeUs t_us) const {
 
 namespace ssm::core::inline tracking {
 
-bool StaticMap::occupied_near(Point2 p, TimeUs t_us) const {
-  if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m)) return false;
-  const double r = params_.query_radius_m;
+bool StaticMap::occupied_near(Point2 p, TimeUs t_us, double radius_m) const {
+  if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m) || !std::isfinite(radius_m)) return false;
+  const double r = std::clamp(radius_m, 0.0, 4.0 * params_.cell_size_m);   // a bounded look-up
   const std::int32_t x0 = index(p.x_m - r), x1 = index(p.x_m + r), y0 = index(p.y_m - r), y1 = index(p.y_m + r);
   for (std::int32_t kx = x0; kx <= x1; ++kx)
     for (std::int32_t ky = y0; ky <= y1; ++ky)

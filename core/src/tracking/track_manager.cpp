@@ -211,6 +211,10 @@ bool TrackManager::update(const std::vector<Leg>& legs, TimeUs stamp_us, const V
   return true;
 }
 
+int TrackManager::end_tracks(const std::function<bool(const Track&)>& ended) {
+  return static_cast<int>(std::erase_if(tracks_, ended));
+}
+
 void TrackManager::measure(Track& t, const Leg* a, const Leg* b, TimeUs stamp_us) {
   const TrackParams& p = params_;
   Point2 z;

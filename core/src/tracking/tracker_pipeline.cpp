@@ -167,7 +167,21 @@ const FrameOutput& TrackerPipeline::process_tracks(const Frame& frame, std::opti
     if (any_scan_could_see(new_views_, p, params_.visibility)) return Sight::in_view;
     return any_scan_could_see(held_views_, p, params_.visibility) ? Sight::held : Sight::hidden;
   });
-  if (static_map_) learn_static(frame, n);
+  out_.static_tracks_ended = 0;
+  if (static_map_) {
+    // A track no leg fed this frame, that never moved like a person, with
+    // something static within its radius on the map: the echoes it followed
+    // were the surroundings (seen moving while the base turned, or before
+    // the map knew them). Coasting on, it would be a false person for
+    // hidden_timeout_s.
+    const double query_m = params_.static_map.query_radius_m;
+    out_.static_tracks_ended = tracks_.end_tracks([&](const Track& t) {
+      return t.updated_us != frame.stamp_us && !persons_.count(t.id) &&
+             static_map_->occupied_near(transform(cell_in_fixed_, t.kf.position()), frame.stamp_us,
+                                        std::max(query_m, t.radius_m));
+    });
+    learn_static(frame, n);
+  }
   out_.occlusion_updated = false;
   return out_;
 }

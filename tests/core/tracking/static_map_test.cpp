@@ -99,6 +99,11 @@ TEST(StaticMap, AWallSeenTwiceIsOccupied) {
   // occupied_near looks 0.1 m around: the point 2.96 m sees the wall's cell.
   EXPECT_TRUE(m.occupied_near({2.96, 0.05}, kT0 + kDt));
   EXPECT_FALSE(m.occupied_near({2.75, 0.05}, kT0 + kDt));
+  // A wider look-up (a track's radius): 0.3 m around 2.75 (2.45..3.05)
+  // reaches the wall's cell 3.0..3.1. Never wider than 4 cells: 1 m around
+  // 2.55 looks at 2.15..2.95 only.
+  EXPECT_TRUE(m.occupied_near({2.75, 0.05}, kT0 + kDt, 0.3));
+  EXPECT_FALSE(m.occupied_near({2.55, 0.05}, kT0 + kDt, 1.0));
 }
 
 TEST(StaticMap, AWalkerCrossingIsNeverOccupied) {

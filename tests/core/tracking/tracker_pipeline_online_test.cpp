@@ -54,16 +54,25 @@ TEST(OnlineBackground, TheCellsLegSizedPostsAreLearnedAndTheirTracksEnd) {
   for (int k = 0; k < 10; ++k) none->process(ssm::test::synth_frame(cell, SynthScene{}, kT0 + k * kDt));
   ASSERT_GE(confirmed(*none), 1);
   // Online: static from frame 13 (0.52 s after frame 0), so their echoes are
-  // dropped from then on; their tracks (confirmed meanwhile) are missed and
-  // deleted 1 s later; by frame 60 (2.4 s) none is left.
+  // dropped from then on; their tracks (confirmed meanwhile, never moved like
+  // a person) are unmeasured where the map now holds the static, and end in
+  // that frame rather than coasting for coast_timeout_s.
   const Background online = online_background(cell);
   ASSERT_TRUE(online.online && online.none);
   auto pipe = make(cell, online);
-  std::vector<int> static_points;
-  for (int k = 0; k < 60; ++k)
-    static_points.push_back(pipe->process(ssm::test::synth_frame(cell, SynthScene{}, kT0 + k * kDt)).static_points);
+  std::vector<int> static_points, ended, confirmed_tracks;
+  for (int k = 0; k < 60; ++k) {
+    const auto& out = pipe->process(ssm::test::synth_frame(cell, SynthScene{}, kT0 + k * kDt));
+    static_points.push_back(out.static_points);
+    ended.push_back(out.static_tracks_ended);
+    confirmed_tracks.push_back(confirmed(*pipe));
+  }
   EXPECT_EQ(static_points[12], 0);
   EXPECT_GT(static_points[13], 0);
+  EXPECT_GE(confirmed_tracks[12], 1);
+  EXPECT_EQ(ended[12], 0);
+  EXPECT_GE(ended[13], confirmed_tracks[12]);
+  EXPECT_EQ(confirmed_tracks[13], 0);
   EXPECT_EQ(pipe->process(ssm::test::synth_frame(cell, SynthScene{}, kT0 + 60 * kDt)).foreground_points, 0);
   EXPECT_EQ(confirmed(*pipe), 0);
   ASSERT_NE(pipe->static_map(), nullptr);
@@ -101,8 +110,9 @@ TEST(OnlineBackground, APersonStandingStillFromTheStartIsAbsorbed) {
   for (int k = 0; k < 10; ++k) pipe->process(ssm::test::synth_frame(cell, person(c), kT0 + k * kDt));
   ASSERT_NE(nearest(*pipe, c), nullptr);
   EXPECT_EQ(nearest(*pipe, c)->state, TrackState::confirmed);
-  // ... static from 0.5 s, missed, deleted 1 s later: gone by 4 s.
-  for (int k = 10; k < 100; ++k) pipe->process(ssm::test::synth_frame(cell, person(c), kT0 + k * kDt));
+  // ... static from 0.5 s: its track, unmeasured where the map holds the
+  // static, ends then (frame 13), as a post's does.
+  for (int k = 10; k < 14; ++k) pipe->process(ssm::test::synth_frame(cell, person(c), kT0 + k * kDt));
   EXPECT_EQ(confirmed(*pipe), 0);
 }
 

@@ -81,8 +81,9 @@ class StaticMap {
   // Log-odds >= occupied_log_odds, positive for min_static_s.
   bool occupied(Point2 p, TimeUs t_us) const;
   // An occupied cell whose square overlaps the square of half-side
-  // query_radius_m around p (p's own cell included).
-  bool occupied_near(Point2 p, TimeUs t_us) const;
+  // query_radius_m (or radius_m) around p (p's own cell included).
+  bool occupied_near(Point2 p, TimeUs t_us) const { return occupied_near(p, t_us, params_.query_radius_m); }
+  bool occupied_near(Point2 p, TimeUs t_us, double radius_m) const;
   const StaticMapParams& params() const { return params_; }
   int window_cells() const { return n_; }
 

@@ -99,6 +99,11 @@ class TrackManager {
   // before the next update, at that frame's stamp.
   void reexpress(const Pose2& motion);
 
+  // Ends every track `ended` says (the caller knows better than the track's
+  // own life cycle: e.g. a static map that now explains its place). Returns
+  // how many ended.
+  int end_tracks(const std::function<bool(const Track&)>& ended);
+
  private:
   void measure(Track& t, const Leg* a, const Leg* b, TimeUs stamp_us);
   void observe(Track& t, int k, Point2 at, TimeUs stamp_us) const;

@@ -58,6 +58,7 @@ struct FrameOutput {
   int foreground_points = 0;
   int static_points = 0;              // foreground dropped in the static map's occupied cells
   int legs_refused_birth = 0;         // legs out of every track's reach where the map allows no birth
+  int static_tracks_ended = 0;        // unmeasured non-person tracks where the map now holds the static
   EgoMotion ego_motion = EgoMotion::kNoPose;
   std::vector<Leg> legs;
   std::vector<Human> humans;
