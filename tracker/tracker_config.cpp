@@ -99,7 +99,8 @@ core::PipelineParams read_pipeline_params(const config::Reader& r) {
   if (r.has("legs")) {
     const auto l = r.child("legs");
     l.reject_unknown({"min_points", "min_width_m", "max_width_m", "merge_distance_m",
-                      "max_leg_separation_m", "leg_radius_m", "min_radius_m"});
+                      "max_leg_separation_m", "leg_radius_m", "min_radius_m", "min_thickness_ratio",
+                      "straight_min_width_m"});
     p.legs.min_points = positive_int_or(l, "min_points", p.legs.min_points);
     p.legs.min_width_m = non_negative_or(l, "min_width_m", p.legs.min_width_m);
     p.legs.max_width_m = positive_or(l, "max_width_m", p.legs.max_width_m);
@@ -107,6 +108,8 @@ core::PipelineParams read_pipeline_params(const config::Reader& r) {
     p.legs.max_leg_separation_m = positive_or(l, "max_leg_separation_m", p.legs.max_leg_separation_m);
     p.legs.leg_radius_m = positive_or(l, "leg_radius_m", p.legs.leg_radius_m);
     p.legs.min_radius_m = positive_or(l, "min_radius_m", p.legs.min_radius_m);
+    p.legs.min_thickness_ratio = non_negative_or(l, "min_thickness_ratio", p.legs.min_thickness_ratio);
+    p.legs.straight_min_width_m = non_negative_or(l, "straight_min_width_m", p.legs.straight_min_width_m);
     if (p.legs.min_width_m > p.legs.max_width_m) l.problem("min_width_m", "must be <= max_width_m");
   }
   if (r.has("tracks")) {

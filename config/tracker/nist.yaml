@@ -16,7 +16,8 @@ pipeline:
   occlusion_every_n_frames: 1
   cluster: {jump_m: 0.08, max_gap_beams: 1, cluster_tolerance_m: 0.06, max_points: 1000}
   legs: {min_points: 3, min_width_m: 0.0, max_width_m: 0.40, merge_distance_m: 0.12,
-         max_leg_separation_m: 0.8, leg_radius_m: 0.06, min_radius_m: 0.2}
+         max_leg_separation_m: 0.8, leg_radius_m: 0.06, min_radius_m: 0.2,
+         min_thickness_ratio: 0.0, straight_min_width_m: 0.1}   # no shape test: the background leaves only what changed
   tracks:
     accel_var_m2_s4: 9.0          # walking, stopping, turning: (3 m/s^2)^2 white acceleration
     meas_var_m2: 0.0025           # centre from both legs: (5 cm)^2

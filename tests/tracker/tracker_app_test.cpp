@@ -349,7 +349,7 @@ TEST(TrackerConfig, EveryProblemIsListedByKeyPath) {
     o << "cell: " << test::source("config/cells/nist_testbed.yaml") << "\n"
       << "colour: red\n"
       << "assembler: {max_wait_s: -1}\n"
-      << "pipeline: {tracks: {confirm_hits: 0}, legs: {min_points: 0}}\n";
+      << "pipeline: {tracks: {confirm_hits: 0}, legs: {min_points: 0, min_thickness_ratio: -0.1}}\n";
   }
   try {
     tracker::load_tracker_config(file);
@@ -360,8 +360,13 @@ TEST(TrackerConfig, EveryProblemIsListedByKeyPath) {
     EXPECT_NE(what.find("assembler.max_wait_s"), std::string::npos) << what;
     EXPECT_NE(what.find("pipeline.tracks.confirm_hits"), std::string::npos) << what;
     EXPECT_NE(what.find("pipeline.legs.min_points"), std::string::npos) << what;
+    EXPECT_NE(what.find("pipeline.legs.min_thickness_ratio"), std::string::npos) << what;
   }
   std::filesystem::remove(file);
+  // The shipped config has no shape test (its background leaves only what changed).
+  const auto shipped = test::nist_config();
+  EXPECT_EQ(shipped.pipeline.legs.min_thickness_ratio, 0.0);
+  EXPECT_EQ(shipped.pipeline.legs.straight_min_width_m, 0.1);
 }
 
 TEST(TrackerConfig, AuthenticationSectionsAreRequiredAndCheckedAgainstTheCell) {

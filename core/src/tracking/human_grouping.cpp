@@ -1,14 +1,39 @@
 #include "ssm/core/tracking/human_grouping.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 namespace ssm::core::inline tracking {
+
+double thickness_m(const std::vector<Point2>& points) {
+  if (points.size() < 3) return 0.0;
+  const double n = static_cast<double>(points.size());
+  double mx = 0.0, my = 0.0;
+  for (const Point2& p : points) {
+    mx += p.x_m;
+    my += p.y_m;
+  }
+  mx /= n;
+  my /= n;
+  double sxx = 0.0, syy = 0.0, sxy = 0.0;
+  for (const Point2& p : points) {
+    const double dx = p.x_m - mx, dy = p.y_m - my;
+    sxx += dx * dx;
+    syy += dy * dy;
+    sxy += dx * dy;
+  }
+  // The smaller eigenvalue of the 2x2 covariance: the variance across the best line.
+  const double half_trace = 0.5 * (sxx + syy) / n, det = (sxx * syy - sxy * sxy) / (n * n);
+  const double across_var = half_trace - std::sqrt(std::max(0.0, half_trace * half_trace - det));
+  return std::sqrt(std::max(0.0, across_var));
+}
 
 std::vector<Leg> clusters_to_legs(const ForegroundFrame& frame, const Clusters& clusters,
                                   const LegParams& params) {
   std::vector<Leg> legs;
   legs.reserve(clusters.size());
+  std::vector<Point2> straight;
   for (const auto& c : clusters) {
     if (static_cast<int>(c.size()) < params.min_points) continue;
     // Extent: the largest distance from the first echo (cheap, good enough for a leg).
@@ -22,6 +47,11 @@ std::vector<Leg> clusters_to_legs(const ForegroundFrame& frame, const Clusters& 
       sy += fp.centre_guess.y_m;
     }
     if (width < params.min_width_m || width > params.max_width_m) continue;
+    if (params.min_thickness_ratio > 0.0 && width >= params.straight_min_width_m) {
+      straight.clear();
+      for (int idx : c) straight.push_back(frame.points[idx].p);
+      if (thickness_m(straight) < params.min_thickness_ratio * width) continue;
+    }
     const double n = static_cast<double>(c.size());
     legs.push_back({{sx / n, sy / n}, width, static_cast<int>(c.size())});
   }

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 using namespace ssm::core;
 
 TEST(HumanGrouping, PairsClosestLegsAndKeepsLoneLegs) {
@@ -46,4 +49,47 @@ TEST(HumanGrouping, ClustersBecomeLegsWhenPlausible) {
   EXPECT_NEAR(legs[0].centre.x_m, 1.06, 1e-12);
   EXPECT_NEAR(legs[0].centre.y_m, 0.04, 1e-12);
   EXPECT_NEAR(legs[0].width_m, 0.08, 1e-12);
+}
+
+TEST(HumanGrouping, ThicknessIsTheSpreadAcrossTheBestLine) {
+  // On one line: 0. The corners of a unit square: every axis is a principal
+  // one, variance 0.25 across each: 0.5 m. Two points fix a line: 0.
+  EXPECT_NEAR(thickness_m({{0, 0}, {0.1, 0.1}, {0.3, 0.3}, {0.4, 0.4}}), 0.0, 1e-9);
+  EXPECT_NEAR(thickness_m({{0, 0}, {1, 0}, {0, 1}, {1, 1}}), 0.5, 1e-12);
+  EXPECT_EQ(thickness_m({{0, 0}, {1, 1}}), 0.0);
+}
+
+TEST(HumanGrouping, AStraightEdgeIsNoLegWhenTheShapeTestIsOn) {
+  // A 0.2 m straight edge (11 echoes along y at x = 2) and the front of a
+  // 6 cm leg at (2.06, 1) seen from the origin side: 9 echoes at 120..240 deg
+  // in 15 deg steps. The leg's chord (width) is 2 x 0.06 x sin 60 = 0.1039 m;
+  // across it (along x) its echoes spread 0.06 x 0.1824 = 0.0109 m RMS (the
+  // cosines' spread worked by hand), ratio 0.105.
+  ForegroundFrame f;
+  const auto add = [&](Point2 p) {
+    ForegroundPoint fp;
+    fp.p = fp.centre_guess = p;
+    f.points.push_back(fp);
+  };
+  Clusters clusters(2);
+  for (int i = 0; i <= 10; ++i) {
+    add({2.0, -0.1 + 0.02 * i});
+    clusters[0].push_back(static_cast<int>(f.points.size()) - 1);
+  }
+  for (int k = 0; k < 9; ++k) {
+    const double a = (120.0 + 15.0 * k) * M_PI / 180.0;
+    add({2.06 + 0.06 * std::cos(a), 1.0 + 0.06 * std::sin(a)});
+    clusters[1].push_back(static_cast<int>(f.points.size()) - 1);
+  }
+  std::vector<Point2> arc;
+  for (int idx : clusters[1]) arc.push_back(f.points[idx].p);
+  EXPECT_NEAR(thickness_m(arc), 0.0109, 0.0002);
+  LegParams lp;
+  EXPECT_EQ(clusters_to_legs(f, clusters, lp).size(), 2u);   // off by default: both
+  lp.min_thickness_ratio = 0.1;
+  const auto legs = clusters_to_legs(f, clusters, lp);
+  ASSERT_EQ(legs.size(), 1u);
+  EXPECT_NEAR(legs[0].centre.y_m, 1.0, 0.01);
+  lp.min_thickness_ratio = 0.11;   // stricter than the leg's 0.105: it goes too
+  EXPECT_TRUE(clusters_to_legs(f, clusters, lp).empty());
 }

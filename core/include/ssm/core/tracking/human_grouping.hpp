@@ -18,7 +18,18 @@ struct LegParams {
   double max_leg_separation_m = 0.8;   // a walker's legs are up to a step apart
   double leg_radius_m = 0.06;
   double min_radius_m = 0.2;    // smallest body circle published
+  // A cluster at least straight_min_width_m wide whose echoes lie closer to
+  // one straight line than min_thickness_ratio x its width (RMS, across the
+  // line) is a straight edge (a wall's end, a table's side), not a leg: a
+  // leg's echoes follow the arc of its front. 0: no shape test (a cell with a
+  // recorded background, where only what changed is foreground).
+  double min_thickness_ratio = 0.0;
+  double straight_min_width_m = 0.1;
 };
+
+// The RMS distance of `points` from their best straight line (total least
+// squares: the smaller principal axis); 0 for fewer than 3 points.
+double thickness_m(const std::vector<Point2>& points);
 
 struct Leg {
   Point2 centre;
