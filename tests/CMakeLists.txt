@@ -25,6 +25,13 @@ target_include_directories(ssm_test_util INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ssm_test_util INTERFACE ssm_lcmtypes PkgConfig::LCM GTest::gtest)
 
 add_subdirectory(core)
+# Core tests of the PCL part (tests/core/tracking/scan_odometry_test.cpp): in
+# core_tests, linked with ssm_core_pcl when PCL is there; compiled empty
+# otherwise (the sanitizer job builds tests/core alone, without PCL).
+if(TARGET ssm_core_pcl)
+  target_link_libraries(core_tests PRIVATE ssm_core_pcl)
+  target_compile_definitions(core_tests PRIVATE SSM_HAVE_CORE_PCL=1)
+endif()
 foreach(dir common logger scanner_driver robot_bridge tracker ssm_monitor sim tools e2e integration launch)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

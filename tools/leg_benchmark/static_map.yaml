@@ -7,6 +7,12 @@
 # starts a track only in free space seen before (unknown space: the edge of
 # what the laser has seen, where walls come into view). Not for a cell with
 # people in it from the start: see tracker/README.md, "A static map learned online".
+# `legs:` is merged over pipeline.legs, for every background mode: without a
+# recorded background every wall end and table side is foreground, and a
+# cluster whose echoes lie within 0.07 x its width of a straight line is such
+# an edge, not a leg (tracker/README.md, "Per frame").
+legs:
+  min_thickness_ratio: 0.07
 static_map:
   hit_log_odds: 2.0
   occupied_log_odds: 0.8

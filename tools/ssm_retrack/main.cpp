@@ -11,6 +11,7 @@
 #include "retrack.hpp"
 #include "ssm/common/process.hpp"
 #include "ssm/core/base/config.hpp"
+#include "ssm/core/tracking/pcl/scan_odometry.hpp"
 
 int main(int argc, char** argv) {
   using namespace ssm;
@@ -50,7 +51,55 @@ int main(int argc, char** argv) {
                  "\"\": ignored")
       ->capture_default_str();
   bool no_ego_motion = false;
-  app.add_flag("--no-ego-motion", no_ego_motion, "report the base's poses but do not compensate its motion");
+  app.add_flag("--no-ego-motion", no_ego_motion,
+               "report the base's poses but do not compensate its motion (the same as --ego-motion none)");
+  std::string ego_motion = "base-pose";
+  app.add_option("--ego-motion", ego_motion,
+                 "where the base's motion comes from: 'base-pose' (the log's BASE_POSE, when it has any), 'scan' "
+                 "(estimated from the cell's first scanner, scan matched to scan: a log without odometry; "
+                 "BASE_POSE is then only reported) or 'none'")
+      ->check(CLI::IsMember({"base-pose", "scan", "none"}))
+      ->capture_default_str();
+  core::ScanOdometryParams so;
+  double so_keyframe_deg = core::rad_to_deg(so.keyframe_angle_rad);
+  app.add_option("--scan-keyframe-m", so.keyframe_distance_m,
+                 "scan odometry: a new keyframe after this travel since the last one")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--scan-keyframe-deg", so_keyframe_deg, "scan odometry: ... or after this turn")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--scan-inlier-m", so.icp.inlier_distance_m,
+                 "scan odometry: a point within this of the keyframe's is an inlier of the fit")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--scan-max-rms-m", so.icp.max_rms_m,
+                 "scan odometry: a fit with a larger residual over its inliers is rejected (the prediction kept)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  double so_max_correction_deg = core::rad_to_deg(so.max_correction_rad);
+  app.add_option("--scan-correspondence-m", so.icp.max_correspondence_m,
+                 "scan odometry: ICP pairs points up to this far apart")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--scan-max-correction-m", so.max_correction_m,
+                 "scan odometry: a fit farther than this from the constant-velocity prediction is rejected")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--scan-max-correction-deg", so_max_correction_deg, "scan odometry: ... or turned more than this from it")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--scan-velocity-gain", so.velocity_gain,
+                 "scan odometry: weight of the newest matched motion in the velocity (1: the last motion alone)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--scan-local-map", so.local_map_keyframes,
+                 "scan odometry: each scan is matched to this many of the newest keyframes")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--scan-min-range-m", so.min_range_m,
+                 "scan odometry: echoes nearer than this are not matched (a followed person; 0: all are)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--scan-min-points", so.min_points, "scan odometry: a scan with fewer echoes is not matched")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--scan-velocity-kept", so.velocity_kept_unmatched,
+                 "scan odometry: the velocity is multiplied by this at each scan not matched (1: the prediction "
+                 "carries on at constant velocity)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--scan-min-inliers", so.icp.min_inlier_fraction,
+                 "scan odometry: a fit with a smaller fraction of inliers is rejected")
+      ->capture_default_str()->check(CLI::Range(0.0, 1.0));
   std::vector<double> cell_on_base;
   app.add_option("--cell-on-base", cell_on_base,
                  "X Y YAW_DEG: the cell frame's pose on the base (the laser's mount on base_link when the cell is "
@@ -87,7 +136,15 @@ int main(int argc, char** argv) {
   opt.save_background = save_background;
   opt.zero_processing_time = zero_time;
   opt.base_pose_channel = base_pose_channel;
-  opt.ego_motion = !no_ego_motion;
+  opt.ego_motion = !no_ego_motion && ego_motion != "none";
+  opt.scan_odometry = ego_motion == "scan";
+  so.keyframe_angle_rad = core::deg_to_rad(so_keyframe_deg);
+  so.max_correction_rad = core::deg_to_rad(so_max_correction_deg);
+  opt.scan_odometry_params = so;
+  if (opt.scan_odometry && !tools::scan_odometry_available()) {
+    spdlog::critical("--ego-motion scan needs PCL, which this build has not");
+    return 2;
+  }
   if (!cell_on_base.empty())
     opt.cell_on_base = {cell_on_base[0], cell_on_base[1], cell_on_base[2] * std::numbers::pi / 180.0};
   auto progress = [&](double f, const tools::RetrackStats& s) {
@@ -121,15 +178,30 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "  %s: %lld base poses (%lld refused), the base travelled %.2f m and turned %.1f deg\n",
                    opt.base_pose_channel.c_str(), static_cast<long long>(s.base_poses),
                    static_cast<long long>(s.base_pose_errors), s.base_path_m, s.base_turn_rad * 180.0 / std::numbers::pi);
-      if (s.frames_ego_motion > 0 || s.frames_without_base_pose > 0)
+      if (opt.scan_odometry && opt.ego_motion)
+        std::fprintf(stderr, "  (BASE_POSE only reported: the ego-motion is the scan odometry's)\n");
+      else if (s.frames_ego_motion > 0 || s.frames_without_base_pose > 0)
         std::fprintf(stderr, "  ego-motion: %lld frames compensated, %lld frames without a base pose (not compensated)\n",
                      static_cast<long long>(s.frames_ego_motion), static_cast<long long>(s.frames_without_base_pose));
       else if (s.base_path_m > 0.05 || std::abs(s.base_turn_rad) > 0.05)
         spdlog::warn("the base moves and its motion is not compensated (--no-ego-motion): tracks are in the moving "
                      "scanner's frame (tools/ssm_retrack/README.md)");
-      if (s.frames_without_base_pose > 0)
+      if (s.frames_without_base_pose > 0 && !opt.scan_odometry)
         spdlog::warn("{} frames outside the base poses' time span: their base motion is not compensated",
                      s.frames_without_base_pose);
+    }
+    if (opt.ego_motion && opt.scan_odometry) {
+      const auto& c = s.scan_odometry;
+      std::fprintf(stderr,
+                   "  scan odometry (%s): %lld scans, %lld matched, %lld rejected and %lld with too few points "
+                   "(the prediction kept), %lld keyframes (%lld after rejections); the laser travelled %.2f m "
+                   "and turned %.1f deg\n",
+                   s.scan_odometry_scanner.c_str(), static_cast<long long>(c.scans), static_cast<long long>(c.matched),
+                   static_cast<long long>(c.rejected), static_cast<long long>(c.too_few_points),
+                   static_cast<long long>(c.keyframes), static_cast<long long>(c.rekeys), s.scan_odometry_path_m,
+                   s.scan_odometry_turn_rad * 180.0 / std::numbers::pi);
+      std::fprintf(stderr, "  ego-motion: %lld frames compensated, %lld frames without a pose (not compensated)\n",
+                   static_cast<long long>(s.frames_ego_motion), static_cast<long long>(s.frames_without_base_pose));
     }
     if (opt.background_file == core::kOnlineBackground)
       std::fprintf(stderr, "  static map: %lld foreground points dropped in occupied cells\n",

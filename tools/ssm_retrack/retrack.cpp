@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <spdlog/spdlog.h>
+
 #include "implementations.hpp"
 #include "lcm_convert.hpp"
 #include "scan_decode.hpp"
@@ -109,6 +111,52 @@ core::PoseHistory read_base_poses(const std::filesystem::path& file, const std::
   return poses;
 }
 
+#ifdef SSM_RETRACK_SCAN_ODOMETRY
+// The base's poses estimated from the cell's first scanner (scan to scan):
+// the laser's pose in the odometry frame, moved onto the base through the
+// laser's mount (the scanner's pose in the cell, the cell's on the base).
+core::PoseHistory scan_odometry_poses(const RetrackOptions& opt, const tracker::TrackerConfig& cfg,
+                                      RetrackStats& st) {
+  if (cfg.cell.scanners.empty()) throw std::runtime_error("scan odometry: the cell has no scanner");
+  const auto& sc = cfg.cell.scanners.front();
+  st.scan_odometry_scanner = sc.id;
+  const core::Pose2 laser_on_base = core::compose(opt.cell_on_base, sc.pose);
+  const core::Pose2 base_in_laser = core::inverse(laser_on_base);
+  core::ScanOdometry odo(opt.scan_odometry_params);
+  core::PoseHistory poses;
+  logger::LogStream log(opt.log);
+  logger::EventView ev;
+  std::vector<int> scanner;   // by channel id
+  ssm::laser_scan_t m;
+  std::optional<core::Pose2> prev;
+  while (log.next(ev)) {
+    if (ev.channel_id >= scanner.size()) scanner.push_back(scanner_of(cfg, ev.channel));
+    if (scanner[ev.channel_id] != 0 || decode_scan(ev.data, ev.size, m) < 0 || m.scanner_id != sc.id) continue;
+    const core::Scan scan = tracker::to_scan(m);
+    if (!core::check_scan(scan, sc, cfg.absurd_factor).ok) continue;   // the engine refuses it too
+    const auto points = core::scan_points_laser(scan, sc);
+    const auto step = odo.add(scan.stamp_us, points);
+    if (step.kind == core::ScanOdometryStep::Kind::kNotIncreasing) continue;
+    if (step.kind != core::ScanOdometryStep::Kind::kMatched)
+      spdlog::debug("scan odometry: scan {} at {} ({} points): not matched ({}), pose {:.3f} {:.3f} {:.4f}",
+                    m.seq, scan.stamp_us, points.size(), step.problem, step.pose.x_m, step.pose.y_m, step.pose.yaw_rad);
+    else
+      spdlog::trace("scan odometry: scan {} at {} ({} points): pose {:.3f} {:.3f} {:.4f}{}", m.seq, scan.stamp_us,
+                    points.size(),
+                    step.pose.x_m, step.pose.y_m, step.pose.yaw_rad, step.new_keyframe ? " (keyframe)" : "");
+    if (prev) {
+      const core::Pose2 d = core::relative_motion(*prev, step.pose);
+      st.scan_odometry_path_m += std::hypot(d.x_m, d.y_m);
+      st.scan_odometry_turn_rad += d.yaw_rad;
+    }
+    prev = step.pose;
+    poses.add(scan.stamp_us, core::compose(step.pose, base_in_laser));
+  }
+  st.scan_odometry = odo.counts();
+  return poses;
+}
+#endif
+
 // The base's motion for the summary.
 void add_base_pose(const logger::EventView& ev, core::PoseHistory& poses, RetrackStats& st) {
   ssm::base_pose_t m;
@@ -133,6 +181,14 @@ void add_base_pose(const logger::EventView& ev, core::PoseHistory& poses, Retrac
 }
 
 }  // namespace
+
+bool scan_odometry_available() {
+#ifdef SSM_RETRACK_SCAN_ODOMETRY
+  return true;
+#else
+  return false;
+#endif
+}
 
 RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progress) {
   using Clock = std::chrono::steady_clock;
@@ -170,7 +226,14 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
   const auto impls = tracker::tracker_implementations();
   tracker::TrackerEngine engine(cfg, bg, impls.create(cfg.impl, cfg.pipeline.cluster));
   engine.set_measure_processing_time(!opt.zero_processing_time);
-  if (opt.ego_motion && !opt.base_pose_channel.empty()) {
+  if (opt.ego_motion && opt.scan_odometry) {
+#ifdef SSM_RETRACK_SCAN_ODOMETRY
+    core::PoseHistory poses = scan_odometry_poses(opt, cfg, st);
+    if (!poses.empty()) engine.set_base_poses(std::move(poses));
+#else
+    throw std::runtime_error("ego-motion from the scans needs PCL, which this build has not");
+#endif
+  } else if (opt.ego_motion && !opt.base_pose_channel.empty()) {
     core::PoseHistory poses = read_base_poses(opt.log, opt.base_pose_channel);
     if (!poses.empty()) engine.set_base_poses(std::move(poses));
   }

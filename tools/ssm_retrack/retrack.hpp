@@ -15,6 +15,9 @@
 // base's pose at its stamp: the tracks are carried across the base's motion
 // (cell_on_base: the cell frame's pose on the base) and stay published in the
 // cell frame. Frames outside the poses' time span are not compensated (counted).
+// With scan_odometry the base's poses come from the scans instead (a first
+// pass: the cell's first scanner matched scan to scan, core ScanOdometry),
+// for logs without odometry; BASE_POSE is then only reported.
 #include <algorithm>
 #include <cstdint>
 #include <filesystem>
@@ -22,6 +25,7 @@
 #include <optional>
 #include <string>
 
+#include "ssm/core/tracking/pcl/scan_odometry.hpp"
 #include "tracker_config.hpp"
 
 namespace ssm::tools {
@@ -39,7 +43,12 @@ struct RetrackOptions {
   std::string base_pose_channel = "BASE_POSE";   // the base's poses (ssm_import); empty: ignored
   bool ego_motion = true;                    // compensate the base's motion with them
   core::Pose2 cell_on_base;                  // the cell frame on the base (the scanner's mount when the cell is the laser's frame)
+  bool scan_odometry = false;                // ego-motion from the scans (needs ego_motion; built with PCL)
+  core::ScanOdometryParams scan_odometry_params;
 };
+
+// True when this build can estimate ego-motion from the scans (PCL).
+bool scan_odometry_available();
 
 // Receive times of a recorded log may step back by a few microseconds (the
 // logger timestamps channels on several threads); steps back up to this are
@@ -111,6 +120,12 @@ struct RetrackStats {
   // (not compensated); both 0 without ego-motion.
   std::int64_t frames_ego_motion = 0, frames_without_base_pose = 0;
   std::int64_t static_points = 0;            // foreground dropped by the online static map
+  // Scan odometry (scan_odometry): its scanner, its counts (scans matched,
+  // rejected or with too few points keep the prediction), and the laser's
+  // travel and turn as estimated.
+  std::string scan_odometry_scanner;
+  core::ScanOdometryCounts scan_odometry;
+  double scan_odometry_path_m = 0.0, scan_odometry_turn_rad = 0.0;
 };
 
 // progress(fraction done, stats so far) is called now and then (not at every event).

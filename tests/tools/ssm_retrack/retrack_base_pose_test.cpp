@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "retrack.hpp"
+#include "retrack_test_log.hpp"
 #include "ssm/base_pose_t.hpp"
 #include "ssm/logger/log_reader.hpp"
 #include "ssm/logger/log_writer.hpp"
@@ -21,12 +22,7 @@ using core::TimeUs;
 
 constexpr TimeUs kT0 = 1'700'000'000'000'000;
 
-template <class T>
-void write(logger::LogWriter& w, const std::string& ch, TimeUs t, const T& m) {
-  std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(b.data(), 0, static_cast<int>(b.size()));
-  w.write(ch, t, b.data(), b.size());
-}
+using test::write;
 
 ssm::base_pose_t pose(TimeUs t, double x, double y, double yaw) {
   ssm::base_pose_t p{};

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "retrack.hpp"
+#include "retrack_test_log.hpp"
 #include "ssm/base_pose_t.hpp"
 #include "ssm/logger/log_reader.hpp"
 #include "ssm/logger/log_writer.hpp"
@@ -22,12 +23,7 @@ using core::TimeUs;
 constexpr TimeUs kT0 = 1'700'000'000'000'000;
 constexpr TimeUs kDt = 40'000;
 
-template <class T>
-void write(logger::LogWriter& w, const std::string& ch, TimeUs t, const T& m) {
-  std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(b.data(), 0, static_cast<int>(b.size()));
-  w.write(ch, t, b.data(), b.size());
-}
+using test::write;
 
 ssm::base_pose_t pose_msg(TimeUs t, const core::Pose2& p) {
   ssm::base_pose_t m{};
@@ -41,16 +37,7 @@ ssm::base_pose_t pose_msg(TimeUs t, const core::Pose2& p) {
   return m;
 }
 
-ssm::track_list_t last_list(const fs::path& file) {
-  const logger::LogReader r(file);
-  ssm::track_list_t last{};
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    const auto e = r.event(i);
-    if (e.channel != "TRACKS") continue;
-    EXPECT_GE(last.decode(e.data, 0, static_cast<int>(e.size)), 0);
-  }
-  return last;
-}
+ssm::track_list_t last_list(const fs::path& file) { return test::track_list_at(file, INT64_MAX); }
 
 std::vector<const ssm::track_t*> confirmed(const ssm::track_list_t& l) {
   std::vector<const ssm::track_t*> v;

@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "retrack.hpp"
+#include "retrack_test_log.hpp"
 #include "scan_decode.hpp"
 #include "ssm/ground_truth_t.hpp"
 #include "ssm/logger/log_reader.hpp"
@@ -34,12 +35,7 @@ std::string bytes_of(const fs::path& f) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-template <class T>
-void write(logger::LogWriter& w, const std::string& ch, TimeUs t, const T& m) {
-  std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(b.data(), 0, static_cast<int>(b.size()));
-  w.write(ch, t, b.data(), b.size());
-}
+using test::write;
 
 // 3 s: empty cell for 0.5 s, then a person walking; other channels at their
 // trial rates (ROBOT_STATE 125 Hz, GROUND_TRUTH 100 Hz, an unknown payload),

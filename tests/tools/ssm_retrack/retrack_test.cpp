@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "retrack.hpp"
+#include "retrack_test_log.hpp"
 #include "ssm/ground_truth_t.hpp"
 #include "ssm/logger/log_reader.hpp"
 #include "ssm/logger/log_writer.hpp"
@@ -23,12 +24,7 @@ constexpr TimeUs kT0 = 1'700'000'000'000'000;
 
 fs::path scratch(const std::string& name) { return test::scratch_dir("ssm_retrack_test", name); }
 
-template <class T>
-void write(logger::LogWriter& w, const std::string& ch, TimeUs t, const T& m) {
-  std::vector<uint8_t> b(static_cast<std::size_t>(m.getEncodedSize()));
-  m.encode(b.data(), 0, static_cast<int>(b.size()));
-  w.write(ch, t, b.data(), b.size());
-}
+using test::write;
 
 // Person from (-1.5, 2) walking +x at 0.5 m/s from t = 0.6 s; log 4 s long.
 core::Point2 person_at(double t_s) { return {-1.5 + 0.5 * (t_s - 0.6), 2.0}; }
