@@ -9,10 +9,10 @@
 
 #include <string>
 
-#include "ssm/common/clock.hpp"
 #include "ssm/common/tcp.hpp"
 #include "ssm/core/devices/cola_a.hpp"
 #include "ssm/core/devices/cola_a_link.hpp"
+#include "tcp_test_client.hpp"
 
 namespace ssm::sim {
 namespace {
@@ -30,19 +30,7 @@ core::ScannerConfig scanner(int port) {
   return s;
 }
 
-// A client of 127.0.0.1:port once the handshake is done (or closed: `status` says why).
-common::TcpConnection connect_to(int port, common::TcpStatus* status = nullptr) {
-  common::TcpConnection c;
-  const common::SystemClock clock;
-  common::TcpStatus st = c.connect("127.0.0.1", port, clock.now_mono(), 1'000'000);
-  for (int i = 0; i < 100 && st.code == common::TcpStatus::Code::kPending; ++i) {
-    pollfd p{c.fd(), c.poll_events(), 0};
-    ::poll(&p, 1, 10);
-    st = c.update_connect(clock.now_mono());
-  }
-  if (status) *status = st;
-  return c;
-}
+using test::connect_to;
 
 // What arrives on c within timeout_ms ("" on EOF or nothing).
 std::string read_some(common::TcpConnection& c, int timeout_ms, bool* eof = nullptr) {

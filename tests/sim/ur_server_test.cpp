@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "ssm/common/clock.hpp"
 #include "ssm/common/tcp.hpp"
 #include "ssm/core/devices/rtde.hpp"
 #include "ssm/core/devices/ur_dashboard.hpp"
 #include "ssm/core/devices/ur_dashboard_emulator.hpp"
+#include "tcp_test_client.hpp"
 
 namespace ssm::sim {
 namespace {
@@ -37,14 +37,8 @@ core::RobotScenario ur_robot(bool remote_control, double watchdog_hz) {
 }
 
 common::TcpConnection connect_to(UrServer& server, int port, double t_s) {
-  common::TcpConnection c;
-  const common::SystemClock clock;
-  common::TcpStatus st = c.connect("127.0.0.1", port, clock.now_mono(), 1'000'000);
-  for (int i = 0; i < 100 && st.code == common::TcpStatus::Code::kPending; ++i) {
-    pollfd p{c.fd(), c.poll_events(), 0};
-    ::poll(&p, 1, 10);
-    st = c.update_connect(clock.now_mono());
-  }
+  common::TcpStatus st;
+  common::TcpConnection c = test::connect_to(port, &st);
   EXPECT_EQ(st.code, common::TcpStatus::Code::kOk) << st.error;
   server.service(t_s);   // accepts (and greets, on the dashboard)
   return c;
