@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "ssm/core/tracking/ego_motion.hpp"
+
 namespace ssm::core::inline tracking {
 
 namespace {
@@ -78,7 +80,7 @@ ScanOdometryStep ScanOdometry::add(TimeUs stamp_us, const std::vector<Point2>& p
   } else {
     const IcpResult fit = icp_register_2d(points, target_, predicted, params_.icp);
     const Pose2 matched = fit.pose;
-    const Pose2 correction = compose(inverse(predicted), matched);
+    const Pose2 correction = relative_motion(predicted, matched);
     std::ostringstream why;
     if (!fit.ok) why << fit.problem;
     else if (!finite(matched)) why << "non-finite fit";
@@ -94,7 +96,7 @@ ScanOdometryStep ScanOdometry::add(TimeUs stamp_us, const std::vector<Point2>& p
       consecutive_rejections_ = 0;
       // Velocity from the last pose (the prediction's base) to this one.
       if (dt_s > 0.0 && dt_s <= params_.max_prediction_gap_s) {
-        const Pose2 m = compose(inverse(pose_), matched);
+        const Pose2 m = relative_motion(pose_, matched);
         const double g = params_.velocity_gain;
         velocity_per_s_ = {(1 - g) * velocity_per_s_.x_m + g * m.x_m / dt_s,
                            (1 - g) * velocity_per_s_.y_m + g * m.y_m / dt_s,
@@ -102,7 +104,7 @@ ScanOdometryStep ScanOdometry::add(TimeUs stamp_us, const std::vector<Point2>& p
       } else {
         velocity_per_s_ = {};
       }
-      const Pose2 since_key = compose(inverse(keyframe_pose_), matched);
+      const Pose2 since_key = relative_motion(keyframe_pose_, matched);
       if (std::hypot(since_key.x_m, since_key.y_m) > params_.keyframe_distance_m ||
           std::abs(since_key.yaw_rad) > params_.keyframe_angle_rad) {
         set_keyframe(points, matched);
