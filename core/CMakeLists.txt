@@ -17,6 +17,10 @@ ssm_core_domain(safety DEPENDS base)
 # link speaks the protocol the cell names for that scanner.
 ssm_core_domain(devices DEPENDS base safety cell)
 ssm_core_domain(tracking DEPENDS base cell)
+# The leg classifier's random forest (leg_classifier.hpp).
+find_package(OpenCV REQUIRED COMPONENTS core ml)
+target_include_directories(ssm_core_tracking PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(ssm_core_tracking PRIVATE ${OpenCV_LIBS})
 ssm_core_domain(sim DEPENDS base cell)
 ssm_core_domain(evaluation DEPENDS base)
 

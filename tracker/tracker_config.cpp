@@ -1,5 +1,8 @@
 #include "tracker_config.hpp"
 
+#include <fstream>
+#include <sstream>
+
 #include "ssm/common/auth_config.hpp"
 #include "ssm/core/base/config.hpp"
 #include "ssm/core/base/key_file.hpp"
@@ -78,7 +81,41 @@ common::InputAuth TrackerConfig::scan_input_auth(const std::string& scanner_id) 
   return a;
 }
 
-core::PipelineParams read_pipeline_params(const config::Reader& r) {
+namespace {
+
+// pipeline.legs.classifier: a trained model (tools/ssm_train_legs) and its two
+// thresholds, all required when the section is there.
+void read_leg_classifier(const config::Reader& c, const std::filesystem::path& file, core::LegParams& legs) {
+  c.reject_unknown({"model", "min_leg_probability", "shield_leg_probability"});
+  for (const char* key : {"model", "min_leg_probability", "shield_leg_probability"})
+    if (!c.has(key)) c.problem(key, "missing (every classifier key is required)");
+  if (c.has("min_leg_probability")) {
+    legs.min_leg_probability = c.number("min_leg_probability");
+    c.require_range("min_leg_probability", legs.min_leg_probability, 0.0, 1.0);
+  }
+  if (c.has("shield_leg_probability")) {
+    legs.shield_leg_probability = c.number("shield_leg_probability");
+    c.require_range("shield_leg_probability", legs.shield_leg_probability, 0.0, 1.0);
+  }
+  if (!c.has("model")) return;
+  const std::filesystem::path model = config::resolve_path(file, c.text("model"));
+  std::ifstream in(model, std::ios::binary);
+  if (!in) {
+    c.problem("model", "cannot read " + model.string());
+    return;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    legs.classifier = std::make_shared<const core::LegClassifier>(core::LegClassifier::from_text(text.str()));
+  } catch (const std::invalid_argument& e) {
+    c.problem("model", model.string() + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+core::PipelineParams read_pipeline_params(const config::Reader& r, const std::filesystem::path& file) {
   core::PipelineParams p;
   if (!r.valid()) return p;
   r.reject_unknown({"background_tolerance_m", "occlusion_every_n_frames", "cluster", "legs", "tracks",
@@ -100,7 +137,7 @@ core::PipelineParams read_pipeline_params(const config::Reader& r) {
     const auto l = r.child("legs");
     l.reject_unknown({"min_points", "min_width_m", "max_width_m", "merge_distance_m",
                       "max_leg_separation_m", "leg_radius_m", "min_radius_m", "min_thickness_ratio",
-                      "straight_min_width_m"});
+                      "straight_min_width_m", "classifier"});
     p.legs.min_points = positive_int_or(l, "min_points", p.legs.min_points);
     p.legs.min_width_m = non_negative_or(l, "min_width_m", p.legs.min_width_m);
     p.legs.max_width_m = positive_or(l, "max_width_m", p.legs.max_width_m);
@@ -111,6 +148,7 @@ core::PipelineParams read_pipeline_params(const config::Reader& r) {
     p.legs.min_thickness_ratio = non_negative_or(l, "min_thickness_ratio", p.legs.min_thickness_ratio);
     p.legs.straight_min_width_m = non_negative_or(l, "straight_min_width_m", p.legs.straight_min_width_m);
     if (p.legs.min_width_m > p.legs.max_width_m) l.problem("min_width_m", "must be <= max_width_m");
+    if (l.has("classifier")) read_leg_classifier(l.child("classifier"), file, p.legs);
   }
   if (r.has("tracks")) {
     const auto t = r.child("tracks");
@@ -280,7 +318,7 @@ TrackerConfig load_tracker_config(const std::filesystem::path& file,
     cfg.health_rate_hz = r.number_or("health_rate_hz", cfg.health_rate_hz);
     r.require_range("health_rate_hz", cfg.health_rate_hz, 1.0, 10.0);
     cfg.record_timeout_s = positive_or(r, "record_timeout_s", cfg.record_timeout_s);
-    if (r.has("pipeline")) cfg.pipeline = read_pipeline_params(r.child("pipeline"));
+    if (r.has("pipeline")) cfg.pipeline = read_pipeline_params(r.child("pipeline"), file);
     if (r.has("static_map")) {
       cfg.pipeline.static_map = read_static_map_params(r.child("static_map"));
       cfg.static_map_configured = true;

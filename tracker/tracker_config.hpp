@@ -93,7 +93,8 @@ TrackerConfig load_tracker_config(const std::filesystem::path& file,
                                   const std::optional<std::filesystem::path>& cell_file = {});
 
 // Reads the `pipeline` mapping (also used by tests and benchmarks).
-core::PipelineParams read_pipeline_params(const config::Reader& r);
+// `file`: the configuration's own path (a classifier model's relative path is resolved from it).
+core::PipelineParams read_pipeline_params(const config::Reader& r, const std::filesystem::path& file);
 // Reads the `static_map` mapping: every key required (no silent defaults for
 // what decides which echoes may be a person).
 core::StaticMapParams read_static_map_params(const config::Reader& r);

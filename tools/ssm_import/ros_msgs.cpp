@@ -124,6 +124,17 @@ RosPersonArray decode_person_array(std::span<const std::uint8_t> b) {
   return a;
 }
 
+RosPoseArray decode_pose_array(std::span<const std::uint8_t> b) {
+  Cursor c(b);
+  RosPoseArray a;
+  a.header = header(c);
+  const auto n = c.length(7 * sizeof(double), "poses");
+  a.poses.reserve(n);
+  for (std::uint32_t i = 0; i < n; ++i) a.poses.push_back(pose(c));
+  c.expect_end(kPoseArrayType);
+  return a;
+}
+
 RosOdometry decode_odometry(std::span<const std::uint8_t> b) {
   Cursor c(b);
   RosOdometry o;

@@ -28,6 +28,8 @@ inline constexpr char kTfOldType[] = "tf/tfMessage";
 inline constexpr char kTfMd5[] = "94810edda583a504dfda3829e70d7eec";
 inline constexpr char kPersonType[] = "leg_tracker/Person";            // geometry_msgs/Pose pose, uint32 id
 inline constexpr char kPersonArrayType[] = "leg_tracker/PersonArray";  // std_msgs/Header header, Person[] people
+inline constexpr char kPoseArrayType[] = "geometry_msgs/PoseArray";    // std_msgs/Header header, Pose[] poses
+inline constexpr char kPoseArrayMd5[] = "916c28c5764443f268b296bb671b9d97";
 
 struct RosHeader {
   std::uint32_t seq = 0;
@@ -59,6 +61,11 @@ struct RosPersonArray {
   std::vector<RosPerson> people;
 };
 
+struct RosPoseArray {
+  RosHeader header;
+  std::vector<RosPose> poses;
+};
+
 struct RosOdometry {
   RosHeader header;
   std::string child_frame_id;
@@ -74,6 +81,7 @@ struct RosTransform {
 RosLaserScan decode_laser_scan(std::span<const std::uint8_t> b);
 RosPerson decode_person(std::span<const std::uint8_t> b);
 RosPersonArray decode_person_array(std::span<const std::uint8_t> b);
+RosPoseArray decode_pose_array(std::span<const std::uint8_t> b);
 RosOdometry decode_odometry(std::span<const std::uint8_t> b);
 std::vector<RosTransform> decode_tf(std::span<const std::uint8_t> b);   // TFMessage: TransformStamped[]
 

@@ -33,7 +33,7 @@ std::vector<Leg> clusters_to_legs(const ForegroundFrame& frame, const Clusters& 
                                   const LegParams& params) {
   std::vector<Leg> legs;
   legs.reserve(clusters.size());
-  std::vector<Point2> straight;
+  std::vector<Point2> echoes;
   for (const auto& c : clusters) {
     if (static_cast<int>(c.size()) < params.min_points) continue;
     // Extent: the largest distance from the first echo (cheap, good enough for a leg).
@@ -47,13 +47,24 @@ std::vector<Leg> clusters_to_legs(const ForegroundFrame& frame, const Clusters& 
       sy += fp.centre_guess.y_m;
     }
     if (width < params.min_width_m || width > params.max_width_m) continue;
-    if (params.min_thickness_ratio > 0.0 && width >= params.straight_min_width_m) {
-      straight.clear();
-      for (int idx : c) straight.push_back(frame.points[idx].p);
-      if (thickness_m(straight) < params.min_thickness_ratio * width) continue;
+    const bool shape_test = params.min_thickness_ratio > 0.0 && width >= params.straight_min_width_m;
+    if (shape_test || params.classifier) {
+      echoes.clear();
+      for (int idx : c) echoes.push_back(frame.points[idx].p);
+    }
+    if (shape_test && thickness_m(echoes) < params.min_thickness_ratio * width) continue;
+    double probability = 1.0;
+    if (params.classifier) {
+      // The scanner that saw the first echo: back along its beam by its range.
+      const ForegroundPoint& f = frame.points[c.front()];
+      const Point2 out = f.centre_guess - f.p;
+      const double out_norm = norm(out);
+      const Point2 scanner = out_norm > 0.0 ? f.p - (f.range_m / out_norm) * out : Point2{};
+      probability = params.classifier->leg_probability(leg_features(echoes, scanner));
+      if (probability < params.min_leg_probability) continue;
     }
     const double n = static_cast<double>(c.size());
-    legs.push_back({{sx / n, sy / n}, width, static_cast<int>(c.size())});
+    legs.push_back({{sx / n, sy / n}, width, static_cast<int>(c.size()), probability});
   }
   return legs;
 }
@@ -70,6 +81,7 @@ void merge_duplicate_legs(std::vector<Leg>& legs, double merge_distance_m) {
                           (wi * legs[i].centre.y_m + wj * legs[j].centre.y_m) / w};
         legs[i].width_m = std::max(legs[i].width_m, legs[j].width_m);
         legs[i].points += legs[j].points;
+        legs[i].probability = std::max(legs[i].probability, legs[j].probability);   // the clearer view
         legs.erase(legs.begin() + static_cast<long>(j));
         merged = true;
         break;

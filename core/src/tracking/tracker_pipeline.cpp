@@ -72,6 +72,9 @@ void TrackerPipeline::learn_static(const Frame& frame, std::size_t n) {
   }
   std::erase_if(birth_fixed_, [&](const auto& kv) { return !alive.count(kv.first); });
   std::erase_if(persons_, [&](int id) { return !alive.count(id); });
+  // Legs the classifier is sure of shield their surroundings like a person track.
+  for (const Leg& l : out_.legs)
+    if (l.probability >= params_.legs.shield_leg_probability && params_.legs.classifier) shield_.push_back(l.centre);
   const double clear2 = mp.track_clearance_m * mp.track_clearance_m;
   const auto shielded = [&](Point2 p) {
     for (const Point2& c : shield_) {

@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <random>
 
 #include "ssm/core/base/config.hpp"
 
@@ -184,3 +186,85 @@ TEST(OnlineBackground, BadStaticMapParametersAreRefusedByKey) {
 }
 
 }  // namespace
+
+namespace {
+
+// A forest that knows this cell's people from its posts by size alone: arcs
+// of radius 0.058-0.08 m (the simulated legs are 0.06 m) are legs; arcs of
+// 0.02-0.052 m (the conveyor's legs are 0.05 m) or 0.09-0.4 m (the columns)
+// and flat boards are not.
+// Real models are trained on real scans (tools/ssm_train_legs).
+std::shared_ptr<const LegClassifier> size_classifier() {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> leg_r(0.058, 0.08), post_r(0.02, 0.052), big_r(0.09, 0.4),
+      range(1.0, 6.0), width(0.1, 0.4), span(0.5, 0.95);
+  std::uniform_int_distribution<int> count(3, 20);
+  // What a scanner sees of a circle: `n` echoes over the part facing it.
+  const auto arc = [&](double r) {
+    const double cx = range(rng), half = M_PI * span(rng) / 2;
+    const int n = count(rng);
+    std::vector<Point2> pts;
+    for (int i = 0; i < n; ++i) {
+      const double a = M_PI - half + 2 * half * i / (n - 1);
+      pts.push_back({cx + r * std::cos(a), r * std::sin(a)});
+    }
+    return leg_features(pts, {0.0, 0.0});
+  };
+  std::vector<LegFeatures> legs, others;
+  for (int i = 0; i < 400; ++i) {
+    legs.push_back(arc(leg_r(rng)));
+    others.push_back(arc(post_r(rng)));
+    others.push_back(arc(big_r(rng)));
+    const double x = range(rng), w = width(rng);
+    const int n = count(rng);
+    std::vector<Point2> board;
+    for (int j = 0; j < n; ++j) board.push_back({x, -w / 2 + w * j / (n - 1)});
+    others.push_back(leg_features(board, {0.0, 0.0}));
+  }
+  return std::make_shared<const LegClassifier>(LegClassifier::train(legs, others));
+}
+
+}  // namespace
+
+TEST(OnlineBackground, LegsTheClassifierIsSureOfAreNeverLearnedPostsStillAre) {
+  // The case above with a classifier: the still person's legs shield their
+  // echoes from the map (shield_leg_probability), so their track is never
+  // absorbed; the conveyor's legs, which the classifier doubts, are learned
+  // and their tracks end as before.
+  const CellConfig cell = ssm::test::nist_cell();
+  PipelineParams params;
+  params.legs.classifier = size_classifier();
+  params.legs.min_leg_probability = 0.0;
+  params.legs.shield_leg_probability = 0.5;
+  auto pipe = make(cell, online_background(cell), params);
+  const Point2 c{-1.0, -2.0};
+  double min_p = 1.0;
+  for (int k = 0; k < 100; ++k) {
+    const auto& out = pipe->process(ssm::test::synth_frame(cell, person(c), kT0 + k * kDt));
+    for (const Leg& l : out.legs)
+      if (distance(l.centre, c) < 0.3) min_p = std::min(min_p, l.probability);
+  }
+  EXPECT_GE(min_p, 0.5);
+  const Track* t = nearest(*pipe, c);
+  ASSERT_NE(t, nullptr);
+  EXPECT_LT(distance(t->kf.position(), c), 0.1);
+  EXPECT_EQ(t->state, TrackState::confirmed);
+  EXPECT_EQ(confirmed(*pipe), 1);   // the person's only: the posts' tracks ended
+  EXPECT_FALSE(pipe->static_map()->occupied_near(c + Point2{0.0, 0.1}, kT0 + 100 * kDt));
+  EXPECT_TRUE(pipe->static_map()->occupied_near({0.8 - 0.05, 1.5}, kT0 + 100 * kDt));
+}
+
+TEST(OnlineBackground, LegsLessProbableThanTheMinimumAreNoLegs) {
+  const CellConfig cell = ssm::test::nist_cell();
+  PipelineParams params;
+  params.legs.classifier = size_classifier();
+  params.legs.min_leg_probability = 0.5;
+  auto pipe = make(cell, no_background(cell), params);
+  const auto& out = pipe->process(ssm::test::synth_frame(cell, person({-1.0, -2.0}), kT0));
+  // Only the person's two legs are left of every cluster (the posts, the columns).
+  ASSERT_EQ(out.legs.size(), 2u);
+  for (const Leg& l : out.legs) {
+    EXPECT_LT(distance(l.centre, {-1.0, -2.0}), 0.2);
+    EXPECT_GE(l.probability, 0.5);
+  }
+}

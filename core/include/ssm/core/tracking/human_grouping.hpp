@@ -3,9 +3,11 @@
 // leg seen by two scanners is merged; two legs within the maximum leg
 // separation form one human (closest pairs first), a lone leg is a human
 // whose other leg is hidden.
+#include <memory>
 #include <vector>
 
 #include "ssm/core/tracking/clustering.hpp"
+#include "ssm/core/tracking/leg_classifier.hpp"
 #include "ssm/core/base/geometry.hpp"
 
 namespace ssm::core::inline tracking {
@@ -25,6 +27,14 @@ struct LegParams {
   // recorded background, where only what changed is foreground).
   double min_thickness_ratio = 0.0;
   double straight_min_width_m = 0.1;
+  // A trained leg classifier (leg_classifier.hpp), or none: every cluster of
+  // plausible size is then a leg (probability 1). With one, a cluster less
+  // probable than min_leg_probability is no leg, and the online map never
+  // learns the echoes around a leg at least shield_leg_probability probable
+  // (static_map.hpp): a person is not absorbed before they have walked.
+  std::shared_ptr<const LegClassifier> classifier;
+  double min_leg_probability = 0.0;
+  double shield_leg_probability = 1.0;
 };
 
 // The RMS distance of `points` from their best straight line (total least
@@ -35,6 +45,7 @@ struct Leg {
   Point2 centre;
   double width_m = 0.0;
   int points = 0;
+  double probability = 1.0;   // the classifier's, 1 without one
 };
 
 struct Human {

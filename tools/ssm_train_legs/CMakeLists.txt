@@ -1,0 +1,10 @@
+# ssm_train_legs: trains the tracker's leg classifier on ROS 1 bags (needs ssm_import's bag reader).
+if(NOT TARGET ssm_import_lib)
+  message(STATUS "ssm_train_legs skipped: needs ssm_import_lib (libbz2)")
+  return()
+endif()
+add_library(ssm_train_legs_lib STATIC segment.cpp train.cpp)
+target_include_directories(ssm_train_legs_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ssm_train_legs_lib PUBLIC ssm_import_lib ssm_core PRIVATE ssm_warnings)
+add_executable(ssm_train_legs main.cpp)
+target_link_libraries(ssm_train_legs PRIVATE ssm_train_legs_lib CLI11::CLI11 ssm_warnings)
