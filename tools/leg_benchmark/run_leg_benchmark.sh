@@ -19,7 +19,7 @@
 # not), RETRACK_ARGS (more ssm_retrack options, e.g. the scan odometry's
 # tuning), LEG_MODEL (a trained leg classifier, tools/ssm_train_legs, used by
 # every row; LEG_MIN_P and LEG_SHIELD_P its two thresholds, default 0.3 and
-# 0.7). OUTDIR must not exist or be empty (nothing is overwritten).
+# 0.8; train_leg_model.sh makes the model). OUTDIR must not exist or be empty (nothing is overwritten).
 # Exit 0 done, 2 unusable arguments or a step failed.
 set -euo pipefail
 
@@ -82,7 +82,7 @@ settings() {
 # free space seen before; docs/real_data.md, run 4) and the legs' shape test
 # (straight edges are no legs; run 5).
 make_config() {   # ID CELL OUT
-  python3 - "$root/config/tracker/nist.yaml" "$1" "$2" "$3" "$leg_model" "${LEG_MIN_P:-0.3}" "${LEG_SHIELD_P:-0.7}" <<'EOF'
+  python3 - "$root/config/tracker/nist.yaml" "$1" "$2" "$3" "$leg_model" "${LEG_MIN_P:-0.3}" "${LEG_SHIELD_P:-0.8}" <<'EOF'
 import os, sys, yaml
 src, sid, cell, out, model, min_p, shield_p = sys.argv[1:]
 cfg = yaml.safe_load(open(src))
@@ -159,20 +159,27 @@ for n in "${names[@]}"; do
 done
 [[ ${#results[@]} -gt 0 ]] || { echo "$0: no bag could be run" >&2; exit 2; }
 
-python3 - "$gate" "$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)" "${results[@]}" \
+classifier=none
+[[ -n $leg_model ]] && classifier="$leg_model (min_leg_probability ${LEG_MIN_P:-0.3}, shield_leg_probability ${LEG_SHIELD_P:-0.8})"
+python3 - "$gate" "$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)" "$classifier" "${results[@]}" \
   > "$outdir/results.md" <<'EOF'
 import json, sys
-gate, commit, rows = sys.argv[1], sys.argv[2], sys.argv[3:]
+gate, commit, classifier, rows = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
 def f(v, p):
     return "n/a" if v is None else ("%.*f" % (p, v))
-print("Commit %s, gate %s m (track_compare; truth per scan)\n" % (commit, gate))
-print("| bag | tracker | background | frames | truth objects | MOTA | MOTP (m) | IDF1 | FP | misses | ID switches |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
+print("Commit %s, gate %s m (track_compare; truth per scan), leg classifier: %s\n" % (commit, gate, classifier))
+# "FP ignored": 1 - (misses + ID switches) / truth objects, the score of the
+# benchmark's person-following bags, where only the followed person is
+# annotated and false positives are not counted.
+print("| bag | tracker | background | frames | truth objects | MOTA | MOTA, FP ignored | MOTP (m) | IDF1 | FP | misses | ID switches |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|")
 for r in rows:
     bag, impl, bgmode, path = r.split("|", 3)
     ch = json.load(open(path))["channels"]["TRACKS"]
-    print("| %s | %s | %s | %d | %d | %s | %s | %s | %d | %d | %d |" % (
-        bag, impl, bgmode, ch["frames"], ch["truth_objects"], f(ch["mota"], 3), f(ch["motp_m"], 3), f(ch["idf1"], 3),
+    n = ch["truth_objects"]
+    fp_ignored = 1.0 - (ch["misses"] + ch["id_switches"]) / n if n else None
+    print("| %s | %s | %s | %d | %d | %s | %s | %s | %s | %d | %d | %d |" % (
+        bag, impl, bgmode, ch["frames"], n, f(ch["mota"], 3), f(fp_ignored, 3), f(ch["motp_m"], 3), f(ch["idf1"], 3),
         ch["false_positives"], ch["misses"], ch["id_switches"]))
 EOF
 cat "$outdir/results.md"

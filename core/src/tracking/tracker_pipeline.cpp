@@ -73,8 +73,7 @@ void TrackerPipeline::learn_static(const Frame& frame, std::size_t n) {
   std::erase_if(birth_fixed_, [&](const auto& kv) { return !alive.count(kv.first); });
   std::erase_if(persons_, [&](int id) { return !alive.count(id); });
   // Legs the classifier is sure of shield their surroundings like a person track.
-  for (const Leg& l : out_.legs)
-    if (l.probability >= params_.legs.shield_leg_probability && params_.legs.classifier) shield_.push_back(l.centre);
+  shield_.insert(shield_.end(), shield_legs_.begin(), shield_legs_.end());
   const double clear2 = mp.track_clearance_m * mp.track_clearance_m;
   const auto shielded = [&](Point2 p) {
     for (const Point2& c : shield_) {
@@ -118,12 +117,18 @@ const FrameOutput& TrackerPipeline::process_tracks(const Frame& frame, std::opti
                        static_cast<int>(i), fg_);
   }
   // Without a background the static cell is foreground too: only what is
-  // inside the protected area can be a person to track.
-  if (background_.none)
+  // inside the protected area can be a person to track. With an online map
+  // and a leg classifier, the classifier decides first: the whole scan is
+  // clustered; a leg it is sure of is a person's whatever the map holds (and
+  // shields the map), any other leg on the map's occupied cells is static;
+  // then only the legs inside the area are kept. So a person is neither
+  // absorbed where they stand nor learned outside the area before they walk
+  // in. Without a classifier, the map's occupied points go before clustering.
+  const bool classify_first = background_.none && static_map_ && params_.legs.classifier;
+  if (background_.none && !classify_first)
     std::erase_if(fg_.points, [&](const ForegroundPoint& p) { return !contains(cell_.protected_area, p.p); });
-  // Online: what the static map knows as occupied neither starts nor feeds a track.
   out_.static_points = 0;
-  if (static_map_) {
+  if (static_map_ && !classify_first) {
     const std::size_t before = fg_.points.size();
     std::erase_if(fg_.points, [&](const ForegroundPoint& p) {
       return static_map_->occupied_near(transform(cell_in_fixed_, p.p), frame.stamp_us);
@@ -134,6 +139,18 @@ const FrameOutput& TrackerPipeline::process_tracks(const Frame& frame, std::opti
   clusterer_->cluster(fg_, clusters_);
   out_.legs = clusters_to_legs(fg_, clusters_, params_.legs);
   merge_duplicate_legs(out_.legs, params_.legs.merge_distance_m);
+  shield_legs_.clear();
+  if (classify_first) {
+    std::erase_if(out_.legs, [&](const Leg& l) {
+      const bool sure = l.probability >= params_.legs.shield_leg_probability;
+      if (sure) shield_legs_.push_back(l.centre);
+      if (!sure && static_map_->occupied_near(transform(cell_in_fixed_, l.centre), frame.stamp_us)) {
+        out_.static_points += l.points;
+        return true;
+      }
+      return !contains(cell_.protected_area, l.centre);
+    });
+  }
   if (static_map_) {
     // A leg out of every track's reach would start a track: only where the
     // map allows births (birth_max_log_odds).

@@ -117,6 +117,7 @@ class TrackerPipeline {
   std::map<int, Point2> birth_fixed_;   // each track's first position over the ground
   std::set<int> persons_;
   std::vector<Point2> shield_;          // person tracks' positions this frame (cell frame)
+  std::vector<Point2> shield_legs_;     // legs the classifier is sure of this frame, in the area or not
   std::vector<MapBeam> beams_;
 };
 
