@@ -268,3 +268,31 @@ TEST(OnlineBackground, LegsLessProbableThanTheMinimumAreNoLegs) {
     EXPECT_GE(l.probability, 0.5);
   }
 }
+
+TEST(OnlineBackground, APersonWhoStoodOutsideTheAreaAndWalksInIsTrackedWithTheClassifier) {
+  // Standing 1 s outside the protected area (y < -4.5), then walking in at
+  // 1 m/s, with a map that takes one echo as static at once and looks 0.3 m
+  // around (the tuning for a moving base, tools/leg_benchmark/static_map.yaml).
+  // Without a classifier the map learns them outside (no track, no shield
+  // there) and, 4 cm a frame, every new echo is next to the last ones: they
+  // stay static as they walk in. With one, their legs are found in the whole
+  // scan and shield the map before they enter.
+  const CellConfig cell = ssm::test::nist_cell();
+  const auto at = [](int k) { return Point2{-1.0, k < 25 ? -5.5 : -5.5 + 0.04 * (k - 25)}; };
+  const auto run = [&](PipelineParams params) {
+    params.static_map.hit_log_odds = 2.0;
+    params.static_map.occupied_log_odds = 0.8;
+    params.static_map.query_radius_m = 0.3;
+    params.static_map.track_clearance_m = 0.3;
+    params.static_map.min_static_s = 0.0;
+    auto pipe = make(cell, online_background(cell), params);
+    for (int k = 0; k < 90; ++k) pipe->process(ssm::test::synth_frame(cell, person(at(k)), kT0 + k * kDt));
+    const Track* t = nearest(*pipe, at(89));   // (-1, -2.94): 1.56 m inside
+    return t && t->state != TrackState::tentative && distance(t->kf.position(), at(89)) < 0.2;
+  };
+  EXPECT_FALSE(run(PipelineParams{}));
+  PipelineParams with;
+  with.legs.classifier = size_classifier();
+  with.legs.shield_leg_probability = 0.5;
+  EXPECT_TRUE(run(with));
+}
