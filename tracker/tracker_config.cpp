@@ -86,8 +86,8 @@ namespace {
 // pipeline.legs.classifier: a trained model (tools/ssm_train_legs) and its two
 // thresholds, all required when the section is there.
 void read_leg_classifier(const config::Reader& c, const std::filesystem::path& file, core::LegParams& legs) {
-  c.reject_unknown({"model", "min_leg_probability", "shield_leg_probability"});
-  for (const char* key : {"model", "min_leg_probability", "shield_leg_probability"})
+  c.reject_unknown({"model", "min_leg_probability", "shield_leg_probability", "person_sure_frames"});
+  for (const char* key : {"model", "min_leg_probability", "shield_leg_probability", "person_sure_frames"})
     if (!c.has(key)) c.problem(key, "missing (every classifier key is required)");
   if (c.has("min_leg_probability")) {
     legs.min_leg_probability = c.number("min_leg_probability");
@@ -96,6 +96,10 @@ void read_leg_classifier(const config::Reader& c, const std::filesystem::path& f
   if (c.has("shield_leg_probability")) {
     legs.shield_leg_probability = c.number("shield_leg_probability");
     c.require_range("shield_leg_probability", legs.shield_leg_probability, 0.0, 1.0);
+  }
+  if (c.has("person_sure_frames")) {
+    legs.person_sure_frames = static_cast<int>(c.integer("person_sure_frames"));
+    if (legs.person_sure_frames < 1) c.problem("person_sure_frames", "must be >= 1");
   }
   if (!c.has("model")) return;
   const std::filesystem::path model = config::resolve_path(file, c.text("model"));

@@ -49,12 +49,14 @@ TEST(TrackerConfigClassifier, AModelNextToTheConfigIsLoadedWithItsThresholds) {
   const auto dir = test::scratch_dir("ssm_trk_classifier", "good");
   std::ofstream(dir / "legs_model.yaml") << tiny_model();
   std::ofstream(dir / "tracker.yaml")
-      << nist_with_classifier("{model: legs_model.yaml, min_leg_probability: 0.2, shield_leg_probability: 0.7}");
+      << nist_with_classifier(
+             "{model: legs_model.yaml, min_leg_probability: 0.2, shield_leg_probability: 0.7, person_sure_frames: 4}");
   const auto cfg = tracker::load_tracker_config(dir / "tracker.yaml");
   ASSERT_NE(cfg.pipeline.legs.classifier, nullptr);
   EXPECT_EQ(cfg.pipeline.legs.classifier->trees(), 2);
   EXPECT_DOUBLE_EQ(cfg.pipeline.legs.min_leg_probability, 0.2);
   EXPECT_DOUBLE_EQ(cfg.pipeline.legs.shield_leg_probability, 0.7);
+  EXPECT_EQ(cfg.pipeline.legs.person_sure_frames, 4);
   EXPECT_DOUBLE_EQ(cfg.pipeline.legs.classifier->leg_probability(with_radius(0.06f)), 1.0);
   EXPECT_DOUBLE_EQ(cfg.pipeline.legs.classifier->leg_probability(with_radius(1.0f)), 0.0);
 }
@@ -71,14 +73,17 @@ TEST(TrackerConfigClassifier, EveryProblemIsNamedByItsKey) {
   EXPECT_NE(missing.find("pipeline.legs.classifier.colour"), std::string::npos) << missing;
   EXPECT_NE(missing.find("pipeline.legs.classifier.min_leg_probability: missing"), std::string::npos) << missing;
   EXPECT_NE(missing.find("pipeline.legs.classifier.shield_leg_probability: missing"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("pipeline.legs.classifier.person_sure_frames: missing"), std::string::npos) << missing;
   EXPECT_NE(missing.find("pipeline.legs.classifier.model: cannot read"), std::string::npos) << missing;
 
   std::ofstream(dir / "garbage.yaml") << "%YAML:1.0\nsomething: else\n";
   std::ofstream(dir / "range.yaml")
-      << nist_with_classifier("{model: garbage.yaml, min_leg_probability: 1.5, shield_leg_probability: -0.1}");
+      << nist_with_classifier(
+             "{model: garbage.yaml, min_leg_probability: 1.5, shield_leg_probability: -0.1, person_sure_frames: 0}");
   const std::string what = problems_of(dir / "range.yaml");
   EXPECT_NE(what.find("pipeline.legs.classifier.min_leg_probability"), std::string::npos) << what;
   EXPECT_NE(what.find("pipeline.legs.classifier.shield_leg_probability"), std::string::npos) << what;
+  EXPECT_NE(what.find("pipeline.legs.classifier.person_sure_frames: must be >= 1"), std::string::npos) << what;
   EXPECT_NE(what.find("pipeline.legs.classifier.model: " + (dir / "garbage.yaml").string() + ": leg classifier"),
             std::string::npos)
       << what;

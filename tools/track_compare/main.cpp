@@ -28,10 +28,22 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--lag-duration-s", opt.lag.duration_s, "...for longer than this, continuously")
       ->capture_default_str()->check(CLI::PositiveNumber);
+  std::vector<double> sector;
+  app.add_option("--sector", sector,
+                 "MIN_DEG MAX_DEG: score only truth and tracks whose bearing from the origin lies within (the "
+                 "leg-tracker benchmark's general-tracking sector)")
+      ->expected(2);
   app.add_flag("--include-tentative", opt.include_tentative, "score tentative tracks too (default: confirmed and coasting)");
   app.add_option("--json", json, "also write the results as JSON to FILE");
   app.add_option("--log-level", log_level, "trace, debug, info, warn, error")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  if (!sector.empty()) {
+    if (!(sector[0] < sector[1]) || sector[0] < -180.0 || sector[1] > 180.0) {
+      std::cerr << "--sector " << sector[0] << " " << sector[1] << ": needs -180 <= MIN_DEG < MAX_DEG <= 180\n";
+      return 2;
+    }
+    opt.sector_deg = std::make_pair(sector[0], sector[1]);
+  }
   common::setup_logging("track_compare", log_level);
   try {
     const auto r = tools::compare_tracks(log, opt);

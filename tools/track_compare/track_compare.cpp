@@ -126,6 +126,7 @@ CompareResult compare_tracks(const std::filesystem::path& path, const CompareOpt
           if (t.state == ssm::track_t::STATE_TENTATIVE && !opt.include_tentative) continue;
           f.hypotheses.push_back({t.id, {t.x_m, t.y_m}});
         }
+      if (opt.sector_deg) keep_in_sector(f, opt.sector_deg->first, opt.sector_deg->second);
       acc.add(f);
     }
     cr.mot = acc.result();
@@ -135,6 +136,15 @@ CompareResult compare_tracks(const std::filesystem::path& path, const CompareOpt
     res.channels.push_back(std::move(cr));
   }
   return res;
+}
+
+void keep_in_sector(core::MotFrame& f, double min_deg, double max_deg) {
+  const auto outside = [&](const core::MotObject& o) {
+    const double b = std::atan2(o.p.y_m, o.p.x_m) * 180.0 / M_PI;
+    return b < min_deg || b > max_deg;
+  };
+  std::erase_if(f.truth, outside);
+  std::erase_if(f.hypotheses, outside);
 }
 
 std::string format_table(const CompareResult& r, double gate_m, const core::LagOptions& lag) {
@@ -211,6 +221,8 @@ std::string to_json(const CompareResult& r, const CompareOptions& opt) {
                           {"truth_channel", opt.truth_channel},
                           {"truth_samples", r.truth_samples},
                           {"include_tentative", opt.include_tentative},
+                          {"sector_deg", opt.sector_deg ? common::Json{opt.sector_deg->first, opt.sector_deg->second}
+                                                        : common::Json(nullptr)},
                           {"lag_distance_m", opt.lag.distance_m},
                           {"lag_duration_s", opt.lag.duration_s},
                           {"channels", std::move(channels)}};

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,16 @@ struct CompareOptions {
   bool include_tentative = false;
   double max_truth_gap_s = 0.1;
   core::LagOptions lag;    // a track farther than lag.distance_m from its person for longer than lag.duration_s
+  // Score only what lies within this bearing sector (degrees, from the x axis
+  // of the frame the tracks are in, counter-clockwise), truth and tracks
+  // alike, as the public leg-tracker benchmark scores its general-tracking
+  // bags; unset: everything.
+  std::optional<std::pair<double, double>> sector_deg;
 };
+
+// Drops the truth and hypotheses of `f` whose bearing atan2(y, x) lies
+// outside [min_deg, max_deg].
+void keep_in_sector(core::MotFrame& f, double min_deg, double max_deg);
 
 struct ChannelResult {
   std::string channel;

@@ -57,6 +57,16 @@ void TrackerPipeline::compensate(std::optional<Pose2> base_pose) {
   cell_in_fixed_ = compose(*base_pose, params_.cell_on_base);
 }
 
+void TrackerPipeline::predict_tracks(TimeUs stamp_us) {
+  predicted_.clear();
+  if (!static_map_) return;   // only the online map asks
+  for (const Track& t : tracks_.tracks()) {
+    const double dt_s = stamp_us > t.checked_us ? us_to_s(stamp_us - t.checked_us) : 0.0;
+    const Velocity2 v = t.kf.velocity();
+    predicted_.push_back(t.kf.position() + Point2{v.vx_m_s * dt_s, v.vy_m_s * dt_s});
+  }
+}
+
 void TrackerPipeline::learn_static(const Frame& frame, std::size_t n) {
   const StaticMapParams& mp = params_.static_map;
   // Person tracks: moved person_travel_m over the ground since their birth.
@@ -67,11 +77,19 @@ void TrackerPipeline::learn_static(const Frame& frame, std::size_t n) {
     const Point2 g = transform(cell_in_fixed_, p);
     const auto it = birth_fixed_.try_emplace(t.id, g).first;
     if (distance(it->second, g) >= mp.person_travel_m) persons_.insert(t.id);
+    // ... or (with a classifier) found by a leg it is sure of in
+    // person_sure_frames frames: one sure frame on a chair leg is not enough.
+    for (const Point2& l : shield_legs_)
+      if (distance(l, p) <= mp.track_clearance_m) {
+        if (++sure_frames_[t.id] >= params_.legs.person_sure_frames) persons_.insert(t.id);
+        break;
+      }
     if (persons_.count(t.id)) shield_.push_back(p);
     alive.insert(t.id);
   }
   std::erase_if(birth_fixed_, [&](const auto& kv) { return !alive.count(kv.first); });
   std::erase_if(persons_, [&](int id) { return !alive.count(id); });
+  std::erase_if(sure_frames_, [&](const auto& kv) { return !alive.count(kv.first); });
   // Legs the classifier is sure of shield their surroundings like a person track.
   shield_.insert(shield_.end(), shield_legs_.begin(), shield_legs_.end());
   const double clear2 = mp.track_clearance_m * mp.track_clearance_m;
@@ -140,11 +158,20 @@ const FrameOutput& TrackerPipeline::process_tracks(const Frame& frame, std::opti
   out_.legs = clusters_to_legs(fg_, clusters_, params_.legs);
   merge_duplicate_legs(out_.legs, params_.legs.merge_distance_m);
   shield_legs_.clear();
+  predict_tracks(frame.stamp_us);
   if (classify_first) {
+    // A leg that could be a person track's (within leg_gate_m of where it is
+    // now) is that person's, not static, however unsure the classifier is of it.
+    const auto persons_leg = [&](Point2 p) {
+      for (std::size_t i = 0; i < predicted_.size(); ++i)
+        if (persons_.count(tracks_.tracks()[i].id) && distance(predicted_[i], p) <= params_.tracks.leg_gate_m) return true;
+      return false;
+    };
     std::erase_if(out_.legs, [&](const Leg& l) {
       const bool sure = l.probability >= params_.legs.shield_leg_probability;
       if (sure) shield_legs_.push_back(l.centre);
-      if (!sure && static_map_->occupied_near(transform(cell_in_fixed_, l.centre), frame.stamp_us)) {
+      if (!sure && !persons_leg(l.centre) &&
+          static_map_->occupied_near(transform(cell_in_fixed_, l.centre), frame.stamp_us)) {
         out_.static_points += l.points;
         return true;
       }
@@ -155,15 +182,8 @@ const FrameOutput& TrackerPipeline::process_tracks(const Frame& frame, std::opti
     // A leg out of every track's reach would start a track: only where the
     // map allows births (birth_max_log_odds).
     const double reach = params_.tracks.gate_distance_m;
-    std::vector<Point2> predicted;   // each track at this frame's stamp
-    predicted.reserve(tracks_.tracks().size());
-    for (const Track& t : tracks_.tracks()) {
-      const double dt_s = frame.stamp_us > t.checked_us ? us_to_s(frame.stamp_us - t.checked_us) : 0.0;
-      const Velocity2 v = t.kf.velocity();
-      predicted.push_back(t.kf.position() + Point2{v.vx_m_s * dt_s, v.vy_m_s * dt_s});
-    }
     const auto reached = [&](Point2 p) {
-      return std::any_of(predicted.begin(), predicted.end(), [&](Point2 c) { return distance(c, p) <= reach; });
+      return std::any_of(predicted_.begin(), predicted_.end(), [&](Point2 c) { return distance(c, p) <= reach; });
     };
     const std::size_t before = out_.legs.size();
     std::erase_if(out_.legs, [&](const Leg& l) {

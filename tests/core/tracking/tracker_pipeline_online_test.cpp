@@ -250,6 +250,7 @@ TEST(OnlineBackground, LegsTheClassifierIsSureOfAreNeverLearnedPostsStillAre) {
   EXPECT_LT(distance(t->kf.position(), c), 0.1);
   EXPECT_EQ(t->state, TrackState::confirmed);
   EXPECT_EQ(confirmed(*pipe), 1);   // the person's only: the posts' tracks ended
+  EXPECT_TRUE(pipe->person_ids().count(t->id));   // found by sure legs in >= person_sure_frames (3) frames
   EXPECT_FALSE(pipe->static_map()->occupied_near(c + Point2{0.0, 0.1}, kT0 + 100 * kDt));
   EXPECT_TRUE(pipe->static_map()->occupied_near({0.8 - 0.05, 1.5}, kT0 + 100 * kDt));
 }

@@ -31,10 +31,13 @@ struct LegParams {
   // plausible size is then a leg (probability 1). With one, a cluster less
   // probable than min_leg_probability is no leg, and the online map never
   // learns the echoes around a leg at least shield_leg_probability probable
-  // (static_map.hpp): a person is not absorbed before they have walked.
+  // (static_map.hpp): a person is not absorbed before they have walked. A
+  // track with such a leg within track_clearance_m in person_sure_frames
+  // frames is a person track (as if it had walked person_travel_m).
   std::shared_ptr<const LegClassifier> classifier;
   double min_leg_probability = 0.0;
   double shield_leg_probability = 1.0;
+  int person_sure_frames = 3;
 };
 
 // The RMS distance of `points` from their best straight line (total least

@@ -90,8 +90,9 @@ class TrackerPipeline {
   // frame's pose in its fixed frame at the last frame.
   const StaticMap* static_map() const { return static_map_ ? &*static_map_ : nullptr; }
   const Pose2& cell_in_fixed() const { return cell_in_fixed_; }
-  // Tracks that have moved person_travel_m over the ground (their echoes never
-  // feed the static map), by id.
+  // Tracks that have moved person_travel_m over the ground, or (with a leg
+  // classifier) were fed by a leg it is sure of: their echoes never feed the
+  // static map, by id.
   const std::set<int>& person_ids() const { return persons_; }
   std::string name() const { return clusterer_->name(); }
 
@@ -111,6 +112,9 @@ class TrackerPipeline {
   // Ego-motion and the static map.
   void compensate(std::optional<Pose2> base_pose);
   void learn_static(const Frame& frame, std::size_t n);
+  void predict_tracks(TimeUs stamp_us);   // predicted_: each track at the stamp (online map only)
+  std::vector<Point2> predicted_;
+  std::map<int, int> sure_frames_;     // frames each track was near a leg the classifier is sure of
   std::optional<StaticMap> static_map_;
   std::optional<Pose2> prev_base_;      // the base's pose at the previous frame with one
   Pose2 cell_in_fixed_;
