@@ -78,9 +78,9 @@ settings() {
 # A tracker configuration: config/tracker/nist.yaml (the tuning on this
 # checkout) with the bag's cell, its one scanner's sender and absolute key
 # paths, and the tuning for these bags in static_map.yaml here: the static
-# map's (a single echo is static, looked up 0.3 m around, births only in
-# free space seen before; docs/real_data.md, run 4) and the legs' shape test
-# (straight edges are no legs; run 5).
+# map's (a single echo is static, looked up 0.3 m around; docs/real_data.md,
+# run 4), the legs' shape test (straight edges are no legs; run 6) and the
+# tracks' times for 7.5-10 Hz scans (run 7).
 make_config() {   # ID CELL OUT
   python3 - "$root/config/tracker/nist.yaml" "$1" "$2" "$3" "$leg_model" "${LEG_MIN_P:-0.3}" "${LEG_SHIELD_P:-0.8}" "${LEG_SURE_FRAMES:-3}" <<'EOF'
 import os, sys, yaml
