@@ -12,6 +12,11 @@
 #include <algorithm>
 #include <iterator>
 #include <numbers>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <sstream>
 
 #include "implementations.hpp"
 #include "lcm_convert.hpp"
@@ -20,6 +25,7 @@
 #include "ssm/core/sim/human_motion.hpp"
 #include "ssm/core/sim/scan_synth.hpp"
 #include "ssm/core/evaluation/track_metrics.hpp"
+#include "ssm/core/tracking/leg_classifier.hpp"
 #include "ssm/core/tracking/tracker_pipeline.hpp"
 #include "ssm/laser_scan_t.hpp"
 #include "ssm/logger/log_writer.hpp"
@@ -166,6 +172,71 @@ void BM_FrameWalkers(benchmark::State& state, const std::string& impl) {
 }
 BENCHMARK_CAPTURE(BM_FrameWalkers, legs, std::string("legs"))->Arg(10)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_FrameWalkers, pcl, std::string("pcl"))->Arg(10)->Unit(benchmark::kMicrosecond);
+
+// The leg classifier's cost. The model: SSM_LEG_MODEL (a file from
+// tools/ssm_train_legs, e.g. the benchmark's, trained on real scans) or, when
+// unset, a forest of the default size trained here on synthetic arcs and
+// boards (its trees are shallower than a real model's: less work per cluster).
+std::shared_ptr<const core::LegClassifier> bench_classifier() {
+  if (const char* path = std::getenv("SSM_LEG_MODEL")) {
+    std::ifstream in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return std::make_shared<const core::LegClassifier>(core::LegClassifier::from_text(text.str()));
+  }
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> r(0.02, 0.3), range(1.0, 6.0), width(0.05, 0.4), noise(-0.01, 0.01);
+  std::vector<core::LegFeatures> legs, others;
+  for (int i = 0; i < 2000; ++i) {
+    const double radius = r(rng), cx = range(rng), w = width(rng);
+    std::vector<core::Point2> arc, board;
+    for (int j = 0; j < 9; ++j) {
+      const double a = std::numbers::pi * (0.6 + 0.8 * j / 8.0);
+      arc.push_back({cx + radius * std::cos(a) + noise(rng), radius * std::sin(a)});
+      board.push_back({cx + noise(rng), -w / 2 + w * j / 8.0});
+    }
+    (radius > 0.05 && radius < 0.09 ? legs : others).push_back(core::leg_features(arc, {0, 0}));
+    others.push_back(core::leg_features(board, {0, 0}));
+  }
+  return std::make_shared<const core::LegClassifier>(core::LegClassifier::train(legs, others));
+}
+
+// Features and the forest's vote for one 9-echo cluster.
+void BM_LegProbability(benchmark::State& state) {
+  const auto c = bench_classifier();
+  std::vector<core::Point2> pts;
+  for (int j = 0; j < 9; ++j) {
+    const double a = std::numbers::pi * (0.6 + 0.8 * j / 8.0);
+    pts.push_back({3.0 + 0.06 * std::cos(a), 0.06 * std::sin(a)});
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(c->leg_probability(core::leg_features(pts, {0, 0})));
+  state.counters["trees"] = c->trees();
+}
+BENCHMARK(BM_LegProbability)->Unit(benchmark::kMicrosecond);
+
+// BM_FrameWalkers with the classifier scoring every cluster (the recorded
+// background: only the walkers' legs are clusters).
+void BM_FrameWalkersClassifier(benchmark::State& state) {
+  auto cfg = config();
+  cfg.pipeline.occlusion_every_n_frames = 0;
+  cfg.pipeline.legs.classifier = bench_classifier();
+  auto fr = walker_frames(cfg.cell, static_cast<int>(state.range(0)));
+  core::TrackerPipeline pipe(cfg.cell, empty_background(cfg.cell), cfg.pipeline,
+                             tracker::tracker_implementations().create("legs", cfg.pipeline.cluster));
+  std::vector<double> us;
+  long long k = 0;
+  for (auto _ : state) {
+    core::Frame& f = fr[k % kLap];
+    f.stamp_us = kT0 + k * 40'000;
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto& out = pipe.process(f);
+    benchmark::DoNotOptimize(out.legs.data());
+    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    ++k;
+  }
+  report(state, us);
+}
+BENCHMARK(BM_FrameWalkersClassifier)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 // Dynamic occlusion polygons of one frame (both scanners, protected area, minus static).
 void BM_DynamicOcclusion(benchmark::State& state) {
