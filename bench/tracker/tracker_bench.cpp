@@ -136,10 +136,14 @@ std::vector<core::Frame> walker_frames(const core::CellConfig& cell, int people)
   return v;
 }
 
-// The per-frame pipeline on walkers (dynamic occlusion off), as BM_Frame.
-void BM_FrameWalkers(benchmark::State& state, const std::string& impl) {
+std::shared_ptr<const core::LegClassifier> bench_classifier();
+
+// The per-frame pipeline on walkers (dynamic occlusion off), as BM_Frame;
+// `classify`: the leg classifier scores every cluster (bench_classifier).
+void BM_FrameWalkers(benchmark::State& state, const std::string& impl, bool classify) {
   auto cfg = config();
   cfg.pipeline.occlusion_every_n_frames = 0;
+  if (classify) cfg.pipeline.legs.classifier = bench_classifier();
   auto fr = walker_frames(cfg.cell, static_cast<int>(state.range(0)));
   core::TrackerPipeline pipe(cfg.cell, empty_background(cfg.cell), cfg.pipeline,
                              tracker::tracker_implementations().create(impl, cfg.pipeline.cluster));
@@ -170,8 +174,9 @@ void BM_FrameWalkers(benchmark::State& state, const std::string& impl) {
   state.counters["cpu_p99_us"] = core::percentile(cpu_us, 99);
   report(state, us);
 }
-BENCHMARK_CAPTURE(BM_FrameWalkers, legs, std::string("legs"))->Arg(10)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_FrameWalkers, pcl, std::string("pcl"))->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FrameWalkers, legs, std::string("legs"), false)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FrameWalkers, pcl, std::string("pcl"), false)->Arg(10)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FrameWalkers, legs_classifier, std::string("legs"), true)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 // The leg classifier's cost. The model: SSM_LEG_MODEL (a file from
 // tools/ssm_train_legs, e.g. the benchmark's, trained on real scans) or, when
@@ -214,29 +219,6 @@ void BM_LegProbability(benchmark::State& state) {
 }
 BENCHMARK(BM_LegProbability)->Unit(benchmark::kMicrosecond);
 
-// BM_FrameWalkers with the classifier scoring every cluster (the recorded
-// background: only the walkers' legs are clusters).
-void BM_FrameWalkersClassifier(benchmark::State& state) {
-  auto cfg = config();
-  cfg.pipeline.occlusion_every_n_frames = 0;
-  cfg.pipeline.legs.classifier = bench_classifier();
-  auto fr = walker_frames(cfg.cell, static_cast<int>(state.range(0)));
-  core::TrackerPipeline pipe(cfg.cell, empty_background(cfg.cell), cfg.pipeline,
-                             tracker::tracker_implementations().create("legs", cfg.pipeline.cluster));
-  std::vector<double> us;
-  long long k = 0;
-  for (auto _ : state) {
-    core::Frame& f = fr[k % kLap];
-    f.stamp_us = kT0 + k * 40'000;
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto& out = pipe.process(f);
-    benchmark::DoNotOptimize(out.legs.data());
-    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-    ++k;
-  }
-  report(state, us);
-}
-BENCHMARK(BM_FrameWalkersClassifier)->Arg(10)->Unit(benchmark::kMicrosecond);
 
 // Dynamic occlusion polygons of one frame (both scanners, protected area, minus static).
 void BM_DynamicOcclusion(benchmark::State& state) {
