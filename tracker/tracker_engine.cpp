@@ -135,6 +135,10 @@ void TrackerEngine::process(const core::Frame& frame, core::TimeUs now_us, Engin
   }
   const core::FrameOutput& fo_tracks = pipeline_.process_tracks(frame, base_pose);
   if (pipeline_.static_map()) count("foreground_points_static", fo_tracks.static_points);
+  if (cfg_.pipeline.legs.classifier) {
+    count("legs_below_probability", fo_tracks.legs_below_probability);
+    count("legs_sure", fo_tracks.legs_sure);
+  }
 
   core::StatusVerdict status = status_.frame(views(now_us, &frame), now_us);
   const bool fault = status.status == core::TrackListStatus::kFault;   // an input fault: no tracks

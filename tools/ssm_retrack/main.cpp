@@ -206,6 +206,10 @@ int main(int argc, char** argv) {
     if (opt.background_file == core::kOnlineBackground)
       std::fprintf(stderr, "  static map: %lld foreground points dropped in occupied cells\n",
                    static_cast<long long>(s.static_points));
+    if (s.legs_below_probability > 0 || s.legs_sure > 0)
+      std::fprintf(stderr, "  leg classifier: %lld clusters below min_leg_probability (no legs), %lld legs at least "
+                   "shield_leg_probability\n",
+                   static_cast<long long>(s.legs_below_probability), static_cast<long long>(s.legs_sure));
     return 0;
   } catch (const config::ConfigError& e) {
     spdlog::critical("{}", e.what());

@@ -348,6 +348,8 @@ RetrackStats run_retrack(const RetrackOptions& opt, const RetrackProgress& progr
   st.frames_ego_motion = counter("frames_ego_motion");
   st.frames_without_base_pose = counter("frames_without_base_pose");
   st.static_points = counter("foreground_points_static");
+  st.legs_below_probability = counter("legs_below_probability");
+  st.legs_sure = counter("legs_sure");
   st.wall_s = seconds_since(wall0);
   st.other_s = st.wall_s - st.background_s - st.decode_s - st.track_s - st.write_s;
   st.main_cpu_s = cpu_s(common::thread_cpu_us()) - main0;

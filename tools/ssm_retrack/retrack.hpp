@@ -120,6 +120,8 @@ struct RetrackStats {
   // (not compensated); both 0 without ego-motion.
   std::int64_t frames_ego_motion = 0, frames_without_base_pose = 0;
   std::int64_t static_points = 0;            // foreground dropped by the online static map
+  std::int64_t legs_below_probability = 0;   // clusters the leg classifier refused (min_leg_probability)
+  std::int64_t legs_sure = 0;                // legs it was sure of (shield_leg_probability)
   // Scan odometry (scan_odometry): its scanner, its counts (scans matched,
   // rejected or with too few points keep the prediction), and the laser's
   // travel and turn as estimated.

@@ -30,7 +30,8 @@ double thickness_m(const std::vector<Point2>& points) {
 }
 
 std::vector<Leg> clusters_to_legs(const ForegroundFrame& frame, const Clusters& clusters,
-                                  const LegParams& params) {
+                                  const LegParams& params, int* below_min_probability) {
+  if (below_min_probability) *below_min_probability = 0;
   std::vector<Leg> legs;
   legs.reserve(clusters.size());
   std::vector<Point2> echoes;
@@ -61,7 +62,10 @@ std::vector<Leg> clusters_to_legs(const ForegroundFrame& frame, const Clusters& 
       const double out_norm = norm(out);
       const Point2 scanner = out_norm > 0.0 ? f.p - (f.range_m / out_norm) * out : Point2{};
       probability = params.classifier->leg_probability(leg_features(echoes, scanner));
-      if (probability < params.min_leg_probability) continue;
+      if (probability < params.min_leg_probability) {
+        if (below_min_probability) ++*below_min_probability;
+        continue;
+      }
     }
     const double n = static_cast<double>(c.size());
     legs.push_back({{sx / n, sy / n}, width, static_cast<int>(c.size()), probability});

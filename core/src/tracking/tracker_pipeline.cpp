@@ -155,8 +155,11 @@ const FrameOutput& TrackerPipeline::process_tracks(const Frame& frame, std::opti
   }
   out_.foreground_points = static_cast<int>(fg_.points.size());
   clusterer_->cluster(fg_, clusters_);
-  out_.legs = clusters_to_legs(fg_, clusters_, params_.legs);
+  out_.legs = clusters_to_legs(fg_, clusters_, params_.legs, &out_.legs_below_probability);
   merge_duplicate_legs(out_.legs, params_.legs.merge_distance_m);
+  out_.legs_sure = 0;
+  if (params_.legs.classifier)
+    for (const Leg& l : out_.legs) out_.legs_sure += l.probability >= params_.legs.shield_leg_probability;
   shield_legs_.clear();
   predict_tracks(frame.stamp_us);
   if (classify_first) {

@@ -264,6 +264,9 @@ TEST(OnlineBackground, LegsLessProbableThanTheMinimumAreNoLegs) {
   const auto& out = pipe->process(ssm::test::synth_frame(cell, person({-1.0, -2.0}), kT0));
   // Only the person's two legs are left of every cluster (the posts, the columns).
   ASSERT_EQ(out.legs.size(), 2u);
+  // The 4 conveyor legs and 2 columns, each seen by at least one scanner, were refused.
+  EXPECT_GE(out.legs_below_probability, 6);
+  EXPECT_EQ(out.legs_sure, 0);   // shield_leg_probability left at 1.0: only a unanimous forest is that sure
   for (const Leg& l : out.legs) {
     EXPECT_LT(distance(l.centre, {-1.0, -2.0}), 0.2);
     EXPECT_GE(l.probability, 0.5);

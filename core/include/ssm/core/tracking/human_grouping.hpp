@@ -57,8 +57,10 @@ struct Human {
   int leg_count = 0;
 };
 
+// `below_min_probability`, when given, counts the clusters the classifier
+// found less probable than min_leg_probability (dropped).
 std::vector<Leg> clusters_to_legs(const ForegroundFrame& frame, const Clusters& clusters,
-                                  const LegParams& params);
+                                  const LegParams& params, int* below_min_probability = nullptr);
 // Merges legs closer than merge_distance_m (averaging, weighted by points).
 void merge_duplicate_legs(std::vector<Leg>& legs, double merge_distance_m);
 std::vector<Human> group_legs(const std::vector<Leg>& legs, const LegParams& params);

@@ -59,6 +59,8 @@ struct FrameOutput {
   int static_points = 0;              // foreground dropped in the static map's occupied cells
   int legs_refused_birth = 0;         // legs out of every track's reach where the map allows no birth
   int static_tracks_ended = 0;        // unmeasured non-person tracks where the map now holds the static
+  int legs_below_probability = 0;     // with a leg classifier: clusters less probable than min_leg_probability
+  int legs_sure = 0;                  // ... and legs at least shield_leg_probability probable
   EgoMotion ego_motion = EgoMotion::kNoPose;
   std::vector<Leg> legs;
   std::vector<Human> humans;
