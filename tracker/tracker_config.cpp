@@ -102,22 +102,26 @@ void read_leg_classifier(const config::Reader& c, const std::filesystem::path& f
     if (legs.person_sure_frames < 1) c.problem("person_sure_frames", "must be >= 1");
   }
   if (!c.has("model")) return;
-  const std::filesystem::path model = config::resolve_path(file, c.text("model"));
-  std::ifstream in(model, std::ios::binary);
-  if (!in) {
-    c.problem("model", "cannot read " + model.string());
-    return;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
   try {
-    legs.classifier = std::make_shared<const core::LegClassifier>(core::LegClassifier::from_text(text.str()));
-  } catch (const std::invalid_argument& e) {
-    c.problem("model", model.string() + ": " + e.what());
+    legs.classifier = load_leg_classifier(config::resolve_path(file, c.text("model")));
+  } catch (const std::exception& e) {
+    c.problem("model", e.what());
   }
 }
 
 }  // namespace
+
+std::shared_ptr<const core::LegClassifier> load_leg_classifier(const std::filesystem::path& model) {
+  std::ifstream in(model, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + model.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  try {
+    return std::make_shared<const core::LegClassifier>(core::LegClassifier::from_text(text.str()));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(model.string() + ": " + e.what());
+  }
+}
 
 core::PipelineParams read_pipeline_params(const config::Reader& r, const std::filesystem::path& file) {
   core::PipelineParams p;

@@ -34,6 +34,7 @@
 //     occlusion: {same_range_m, max_merge_span_rad, min_area_m2}
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -92,6 +93,9 @@ struct TrackerConfig {
 TrackerConfig load_tracker_config(const std::filesystem::path& file,
                                   const std::optional<std::filesystem::path>& cell_file = {});
 
+// A trained leg classifier (tools/ssm_train_legs) from its file. Throws
+// std::runtime_error ("cannot read FILE") or std::invalid_argument ("FILE: why").
+std::shared_ptr<const core::LegClassifier> load_leg_classifier(const std::filesystem::path& model);
 // Reads the `pipeline` mapping (also used by tests and benchmarks).
 // `file`: the configuration's own path (a classifier model's relative path is resolved from it).
 core::PipelineParams read_pipeline_params(const config::Reader& r, const std::filesystem::path& file);

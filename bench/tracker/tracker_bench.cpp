@@ -13,10 +13,8 @@
 #include <iterator>
 #include <numbers>
 #include <cstdlib>
-#include <fstream>
 #include <memory>
 #include <random>
-#include <sstream>
 
 #include "implementations.hpp"
 #include "lcm_convert.hpp"
@@ -183,12 +181,7 @@ BENCHMARK_CAPTURE(BM_FrameWalkers, legs_classifier, std::string("legs"), true)->
 // unset, a forest of the default size trained here on synthetic arcs and
 // boards (its trees are shallower than a real model's: less work per cluster).
 std::shared_ptr<const core::LegClassifier> bench_classifier() {
-  if (const char* path = std::getenv("SSM_LEG_MODEL")) {
-    std::ifstream in(path);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return std::make_shared<const core::LegClassifier>(core::LegClassifier::from_text(text.str()));
-  }
+  if (const char* path = std::getenv("SSM_LEG_MODEL")) return tracker::load_leg_classifier(path);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> r(0.02, 0.3), range(1.0, 6.0), width(0.05, 0.4), noise(-0.01, 0.01);
   std::vector<core::LegFeatures> legs, others;

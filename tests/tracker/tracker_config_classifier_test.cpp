@@ -36,15 +36,6 @@ std::string tiny_model() {
   return core::LegClassifier::train(legs, others, {.trees = 2, .max_depth = 2, .min_samples_per_node = 1}).to_text();
 }
 
-std::string problems_of(const std::filesystem::path& file) {
-  try {
-    tracker::load_tracker_config(file);
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return {};
-}
-
 TEST(TrackerConfigClassifier, AModelNextToTheConfigIsLoadedWithItsThresholds) {
   const auto dir = test::scratch_dir("ssm_trk_classifier", "good");
   std::ofstream(dir / "legs_model.yaml") << tiny_model();
@@ -69,7 +60,7 @@ TEST(TrackerConfigClassifier, TheShippedCellHasNone) {
 TEST(TrackerConfigClassifier, EveryProblemIsNamedByItsKey) {
   const auto dir = test::scratch_dir("ssm_trk_classifier", "bad");
   std::ofstream(dir / "missing.yaml") << nist_with_classifier("{model: nowhere.yaml, colour: red}");
-  const std::string missing = problems_of(dir / "missing.yaml");
+  const std::string missing = test::config_problems(dir / "missing.yaml");
   EXPECT_NE(missing.find("pipeline.legs.classifier.colour"), std::string::npos) << missing;
   EXPECT_NE(missing.find("pipeline.legs.classifier.min_leg_probability: missing"), std::string::npos) << missing;
   EXPECT_NE(missing.find("pipeline.legs.classifier.shield_leg_probability: missing"), std::string::npos) << missing;
@@ -80,7 +71,7 @@ TEST(TrackerConfigClassifier, EveryProblemIsNamedByItsKey) {
   std::ofstream(dir / "range.yaml")
       << nist_with_classifier(
              "{model: garbage.yaml, min_leg_probability: 1.5, shield_leg_probability: -0.1, person_sure_frames: 0}");
-  const std::string what = problems_of(dir / "range.yaml");
+  const std::string what = test::config_problems(dir / "range.yaml");
   EXPECT_NE(what.find("pipeline.legs.classifier.min_leg_probability"), std::string::npos) << what;
   EXPECT_NE(what.find("pipeline.legs.classifier.shield_leg_probability"), std::string::npos) << what;
   EXPECT_NE(what.find("pipeline.legs.classifier.person_sure_frames: must be >= 1"), std::string::npos) << what;

@@ -26,12 +26,7 @@ std::string nist_with_gait(const std::string& gait) {
 std::string problems_of(const std::string& yaml) {
   const auto dir = test::scratch_dir("ssm_trk_gait", "cfg");
   std::ofstream(dir / "tracker.yaml") << yaml;
-  try {
-    tracker::load_tracker_config(dir / "tracker.yaml");
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return {};
+  return test::config_problems(dir / "tracker.yaml");
 }
 
 TEST(TrackerConfigGait, TheShippedSectionLoadsItsValues) {

@@ -28,15 +28,6 @@ const char* kSection =
     "  track_clearance_m: 0.6, person_travel_m: 0.5, query_radius_m: 0.1, birth_max_log_odds: 0.0,\n"
     "  min_static_s: 0.5}\n";
 
-std::string problems_of(const std::filesystem::path& file) {
-  try {
-    tracker::load_tracker_config(file);
-  } catch (const config::ConfigError& e) {
-    return e.what();
-  }
-  return {};
-}
-
 TEST(TrackerConfigStaticMap, TheShippedSectionLoads) {
   const auto cfg = tracker::load_tracker_config(test::source("config/tracker/nist.yaml"));
   EXPECT_TRUE(cfg.static_map_configured);
@@ -52,7 +43,7 @@ TEST(TrackerConfigStaticMap, EveryKeyIsRequiredAndEveryProblemNamed) {
   const auto dir = test::scratch_dir("ssm_trk_static_map", "cfg");
   const std::string base = nist_without_static_map();
   std::ofstream(dir / "missing.yaml") << base << "static_map: {cell_size_m: 0.1, colour: red}\n";
-  const std::string missing = problems_of(dir / "missing.yaml");
+  const std::string missing = test::config_problems(dir / "missing.yaml");
   EXPECT_NE(missing.find("static_map.colour"), std::string::npos) << missing;
   for (const char* key : {"extent_m", "hit_log_odds", "free_log_odds", "occupied_log_odds", "min_log_odds",
                           "max_log_odds", "decay_per_s", "free_margin_m", "max_free_range_m", "track_clearance_m",
@@ -64,7 +55,7 @@ TEST(TrackerConfigStaticMap, EveryKeyIsRequiredAndEveryProblemNamed) {
   bad.replace(bad.find("occupied_log_odds: 1.5"), 22, "occupied_log_odds: 4.0");   // above max_log_odds 3.5
   bad.replace(bad.find("decay_per_s: 0.1"), 16, "decay_per_s: -1");
   std::ofstream(dir / "bad.yaml") << base << bad;
-  const std::string what = problems_of(dir / "bad.yaml");
+  const std::string what = test::config_problems(dir / "bad.yaml");
   EXPECT_NE(what.find("static_map.occupied_log_odds: must be <= max_log_odds"), std::string::npos) << what;
   EXPECT_NE(what.find("static_map.decay_per_s: must be >= 0"), std::string::npos) << what;
 

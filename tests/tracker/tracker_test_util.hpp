@@ -14,6 +14,7 @@
 #include "lcm_convert.hpp"
 #include "ssm/core/tracking/background.hpp"
 #include "ssm/common/auth_config.hpp"
+#include "ssm/core/base/config.hpp"
 #include "ssm/common/signed_channel.hpp"
 #include "ssm/core/sim/scan_synth.hpp"
 #include "tracker_config.hpp"
@@ -38,6 +39,17 @@ inline std::string nist_yaml_text() {
   std::string nist((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (std::size_t at; (at = nist.find("../")) != std::string::npos;) nist.replace(at, 3, source("config") + "/");
   return nist;
+}
+
+// The problems load_tracker_config lists for `file` (its ConfigError's text),
+// empty when it loads.
+inline std::string config_problems(const std::filesystem::path& file) {
+  try {
+    tracker::load_tracker_config(file);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return {};
 }
 
 inline tracker::TrackerConfig nist_config() {

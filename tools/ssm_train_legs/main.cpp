@@ -150,9 +150,8 @@ int main(int argc, char** argv) {
     auto test_set = load(test_pos, true);
     for (auto& b : load(test_neg, false)) test_set.push_back(std::move(b));
 
-    std::vector<BagSamples> legs, others;
-    for (const auto& b : train_set) (b.positive ? legs : others).push_back(b);
-    const auto model = LegClassifier::train(features_of(legs), features_of(others), fp);
+    const auto legs = features_of(train_set, true), others = features_of(train_set, false);
+    const auto model = LegClassifier::train(legs, others, fp);
     const auto text = model.to_text();
     // What is written must load: checked before anything is renamed into place.
     const auto reloaded = LegClassifier::from_text(text);
@@ -168,7 +167,7 @@ int main(int argc, char** argv) {
     if (csv_file) csv_file->commit();
 
     std::printf("ssm_train_legs: %d trees (max depth %d) on %zu legs and %zu others -> %s\n", reloaded.trees(),
-                fp.max_depth, features_of(legs).size(), features_of(others).size(), out.c_str());
+                fp.max_depth, legs.size(), others.size(), out.c_str());
     print_bags("training", train_set, reloaded);
     if (!test_set.empty()) print_bags("test", test_set, reloaded);
     return 0;

@@ -114,10 +114,11 @@ BagSamples collect_samples(const BagTopic& source, bool positive, const CollectP
   return col.finish();
 }
 
-std::vector<core::LegFeatures> features_of(const std::vector<BagSamples>& bags) {
+std::vector<core::LegFeatures> features_of(const std::vector<BagSamples>& bags, bool positive) {
   std::vector<core::LegFeatures> out;
   for (const auto& b : bags)
-    for (const auto& s : b.samples) out.push_back(s.features);
+    if (b.positive == positive)
+      for (const auto& s : b.samples) out.push_back(s.features);
   return out;
 }
 

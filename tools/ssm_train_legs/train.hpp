@@ -57,7 +57,8 @@ struct BagSamples {
 // topic absent or of another type, no sample).
 BagSamples collect_samples(const BagTopic& source, bool positive, const CollectParams& p);
 
-std::vector<core::LegFeatures> features_of(const std::vector<BagSamples>& bags);
+// The samples' features of the positive (or the negative) bags among `bags`.
+std::vector<core::LegFeatures> features_of(const std::vector<BagSamples>& bags, bool positive);
 
 struct Confusion {
   long long legs = 0, legs_kept = 0;          // legs with p >= threshold
